@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.22)
+project(satinflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SATINFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SATINFLOW_TESTS "Build the tests" ON)
+option(SATINFLOW_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(SATINFLOW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+file(GLOB_RECURSE SATINFLOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(satinflow STATIC ${SATINFLOW_SOURCES})
+target_include_directories(satinflow
+  PUBLIC ${CMAKE_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json)
+target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
+
+add_executable(satinflow_cli cli/main.cpp)
+set_target_properties(satinflow_cli PROPERTIES OUTPUT_NAME satinflow)
+target_include_directories(satinflow_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(satinflow_cli PRIVATE satinflow CLI11::CLI11)
+
+if(SATINFLOW_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(Freetype REQUIRED)
+  file(GLOB SATINFLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(satinflow_tests ${SATINFLOW_TEST_SOURCES})
+  target_include_directories(satinflow_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(satinflow_tests PRIVATE satinflow GTest::gtest GTest::gtest_main Freetype::Freetype)
+  target_compile_definitions(satinflow_tests PRIVATE
+    SATINFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SATINFLOW_CLI="$<TARGET_FILE:satinflow_cli>")
+  include(GoogleTest)
+  gtest_discover_tests(satinflow_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+if(SATINFLOW_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,165 @@
+#include "contour/fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/bezier_fit.hpp"
+#include "geometry/bezier_nearest.hpp"
+
+namespace satinflow {
+namespace {
+
+// Pieces spanning fewer pixels than this are never split further.
+constexpr int kMinSplit = 4;
+
+struct Span {
+    int a = 0;  // first knot
+    int b = 0;  // next knot (b > a; indices taken modulo n)
+};
+
+class Fitter {
+public:
+    Fitter(const std::vector<Vec2>& loop, const ContourFitOptions& o) : loop_(loop), o_(o) {}
+
+    // Gathers the pixels a..b (inclusive, cyclic).
+    void gather(Span s) {
+        pts_.clear();
+        int n = int(loop_.size());
+        for (int i = s.a; i <= s.b; ++i) pts_.push_back(loop_[i % n]);
+    }
+
+    // Fits the gathered points; reparameterises once by nearest points when the
+    // first fit misses, which matters for strongly curved pieces.
+    Bezier fit() {
+        if (o_.linear || pts_.size() < 3) return Bezier::line(pts_.front(), pts_.back());
+        t_ = chord_parameters(pts_);
+        Bezier c = fit_cubic(pts_, t_);
+        if (param_error(c) <= o_.T) return c;
+        for (int iter = 0; iter < 2; ++iter) {
+            for (size_t i = 1; i + 1 < pts_.size(); ++i) t_[i] = nearest_point(c, pts_[i]).t;
+            // Keep the parameters monotone and the ends fixed.
+            for (size_t i = 1; i + 1 < pts_.size(); ++i) t_[i] = std::max(t_[i], t_[i - 1]);
+            Bezier d = fit_cubic(pts_, t_);
+            if (max_distance(d, pts_) < max_distance(c, pts_)) c = d;
+        }
+        return c;
+    }
+
+    // The worst pixel of the gathered points against c: (distance, index).
+    std::pair<double, int> worst(const Bezier& c) const {
+        double best = -1.0;
+        int at = -1;
+        for (size_t i = 1; i + 1 < pts_.size(); ++i) {
+            double d = std::sqrt(nearest_point(c, pts_[i]).distance2);
+            if (d > best) { best = d; at = int(i); }
+        }
+        return {std::max(best, 0.0), at};
+    }
+
+    bool fits(const Bezier& c) const {
+        if (pts_.size() <= 2) return true;
+        if (!o_.linear && !t_.empty() && t_.size() == pts_.size() && param_error(c) <= o_.T) return true;
+        return worst(c).first <= o_.T;
+    }
+
+    const std::vector<Vec2>& pts() const { return pts_; }
+
+private:
+    double param_error(const Bezier& c) const {
+        double e = 0;
+        for (size_t i = 0; i < pts_.size(); ++i) e = std::max(e, norm2(pts_[i] - c.eval(t_[i])));
+        return std::sqrt(e);
+    }
+
+    const std::vector<Vec2>& loop_;
+    ContourFitOptions o_;
+    std::vector<Vec2> pts_;
+    std::vector<double> t_;
+};
+
+}  // namespace
+
+double max_distance(const Bezier& c, const std::vector<Vec2>& pts) {
+    double e = 0;
+    for (auto& p : pts) e = std::max(e, nearest_point(c, p).distance2);
+    return std::sqrt(e);
+}
+
+ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOptions& o) {
+    const int n = int(loop.size());
+    ContourFit out;
+    out.piece_of.assign(n, 0);
+    out.t.assign(n, 0.0);
+    if (n == 0) return out;
+    if (n < 3) {
+        ContourPiece p;
+        p.first = 0;
+        p.count = n;
+        p.bezier = Bezier::line(loop[0], loop[n - 1]);
+        out.pieces.push_back(p);
+        return out;
+    }
+
+    // Initial knots: the first pixel and the pixel farthest from it.
+    int far = 0;
+    for (int i = 1; i < n; ++i)
+        if (norm2(loop[i] - loop[0]) > norm2(loop[far] - loop[0])) far = i;
+    if (far == 0) far = n / 2;
+
+    Fitter fitter(loop, o);
+    std::vector<int> knots;  // sorted, cyclic; a span runs from knots[i] to knots[i+1] (or n + knots[0])
+    // Split: recursive subdivision with an explicit stack, in contour order.
+    std::vector<Span> stack{{far, n}, {0, far}};
+    while (!stack.empty()) {
+        Span s = stack.back();
+        stack.pop_back();
+        fitter.gather(s);
+        Bezier c = fitter.fit();
+        if (s.b - s.a + 1 > kMinSplit && !fitter.fits(c)) {
+            int k = s.a + fitter.worst(c).second;
+            if (k > s.a && k < s.b) {
+                stack.push_back({k, s.b});
+                stack.push_back({s.a, k});
+                continue;
+            }
+        }
+        knots.push_back(s.a);
+    }
+    // Merge: remove a knot while the merged piece still fits, until stable.
+    bool changed = true;
+    while (changed && knots.size() > 2) {
+        changed = false;
+        for (size_t i = 0; i < knots.size() && knots.size() > 2; ++i) {
+            size_t prev = (i + knots.size() - 1) % knots.size(), next = (i + 1) % knots.size();
+            int a = knots[prev], b = knots[next];
+            if (b <= a) b += n;
+            fitter.gather({a, b});
+            Bezier c = fitter.fit();
+            if (fitter.fits(c)) {
+                knots.erase(knots.begin() + long(i));
+                changed = true;
+                --i;
+            }
+        }
+    }
+    std::sort(knots.begin(), knots.end());
+
+    for (size_t i = 0; i < knots.size(); ++i) {
+        int a = knots[i];
+        int b = i + 1 < knots.size() ? knots[i + 1] : knots[0] + n;
+        fitter.gather({a, b});
+        ContourPiece p;
+        p.first = a;
+        p.count = b - a;
+        p.bezier = fitter.fit();
+        const int id = int(out.pieces.size());
+        for (int j = a; j < b; ++j) {
+            out.piece_of[j % n] = id;
+            out.t[j % n] = j == a ? 0.0 : nearest_point(p.bezier, loop[j % n]).t;
+        }
+        out.pieces.push_back(p);
+    }
+    return out;
+}
+
+}  // namespace satinflow

@@ -1,0 +1,96 @@
+// The skeleton pipeline over a whole image: decode, pick the shape's pixels,
+// resample to the working resolution, split into shapes, and skeletonize the
+// shapes in parallel (results in a fixed order, so output never depends on
+// the thread count).
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <thread>
+
+#include "raster/components.hpp"
+#include "raster/foreground.hpp"
+#include "raster/image_io.hpp"
+#include "raster/resample.hpp"
+#include "satinflow/error.hpp"
+#include "satinflow/pipeline.hpp"
+
+namespace satinflow {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
+    auto t0 = std::chrono::steady_clock::now();
+    SkeletonResult r;
+    r.image_width = image.width;
+    r.image_height = image.height;
+    r.scale = o.scale;
+    if (!(o.scale > 0) || o.scale > 64) throw InputError("--scale must be in (0, 64]");
+    const double working_pixels = double(image.width) * o.scale * double(image.height) * o.scale;
+    if (working_pixels > double(o.load.max_pixels))
+        throw InputError("working image of " + std::to_string(uint64_t(working_pixels)) +
+                         " pixels is over the limit of " + std::to_string(o.load.max_pixels) +
+                         " (--max-pixels)");
+
+    auto t = std::chrono::steady_clock::now();
+    FloatRaster weight = foreground_weight(image, o.foreground);
+    if (o.scale != 1.0) weight = resample(weight, o.scale);
+    Mask mask = threshold_weight(weight);
+    weight = {};
+    r.working_width = mask.width;
+    r.working_height = mask.height;
+    r.mask_ms = ms_since(t);
+    if (mask.count() == 0)
+        throw InputError("no shape found: every pixel is background (try --invert or --threshold)");
+
+    t = std::chrono::steady_clock::now();
+    std::vector<ShapeCrop> crops = split_shapes(mask, 2);
+    mask = {};
+    r.components_ms = ms_since(t);
+
+    r.shapes.resize(crops.size());
+    int threads = o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency());
+    threads = std::max(1, std::min<int>(threads, int(crops.size())));
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
+    auto work = [&] {
+        while (!failed) {
+            size_t i = next++;
+            if (i >= crops.size()) return;
+            try {
+                r.shapes[i] = skeletonize_shape(crops[i].mask, crops[i].origin, o.skeleton, int(i));
+                crops[i].mask = {};
+            } catch (...) {
+                if (!failed.exchange(true)) failure = std::current_exception();
+            }
+        }
+    };
+    if (threads == 1) {
+        work();
+    } else {
+        std::vector<std::thread> pool;
+        for (int k = 0; k < threads; ++k) pool.emplace_back(work);
+        for (auto& th : pool) th.join();
+    }
+    if (failure) std::rethrow_exception(failure);
+    r.wall_ms = ms_since(t0);
+    return r;
+}
+
+SkeletonResult skeletonize_file(const std::string& path, const PipelineOptions& o) {
+    auto t0 = std::chrono::steady_clock::now();
+    Image image = load_image(path, o.load);
+    double load_ms = ms_since(t0);
+    SkeletonResult r = skeletonize_image(image, o);
+    r.source = path;
+    r.load_ms = load_ms;
+    r.wall_ms += load_ms;
+    return r;
+}
+
+}  // namespace satinflow

@@ -1,0 +1,20 @@
+// Which pixels are the shape. The result is a weight in [0, 1] per pixel
+// (shape where the weight is over 0.5) so that resampling stays smooth.
+//  - alpha channel present: weight = alpha;
+//  - otherwise: the border colour is the most frequent colour on the image
+//    border, and the weight is the colour distance to it divided by the largest
+//    such distance in the image (anti-aliased edges land near 0.5);
+//  - threshold given (0..1): weight is 1 where luminance < threshold, else 0
+//    (dark shapes on light paper);
+//  - invert: weight = 1 - weight.
+#pragma once
+
+#include "satinflow/image.hpp"
+
+namespace satinflow {
+
+FloatRaster foreground_weight(const Image& image, const ForegroundOptions& options);
+// Shape = weight > 0.5.
+Mask threshold_weight(const FloatRaster& weight);
+
+}  // namespace satinflow

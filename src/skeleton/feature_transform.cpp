@@ -1,0 +1,83 @@
+#include "skeleton/feature_transform.hpp"
+
+#include <algorithm>
+
+namespace satinflow {
+
+std::vector<int32_t> feature_transform(const Mask& mask) {
+    const int w = mask.width, h = mask.height;
+    if (w == 0 || h == 0) return {};
+
+    // Stage 1, per column: the row of the nearest background pixel in the same
+    // column (scan down, then up), or -1 when the column has none. Stage 2
+    // overwrites it row by row with the answer.
+    std::vector<int32_t> row(size_t(w) * h, -1);
+    for (int x = 0; x < w; ++x) {
+        int last = -1;
+        for (int y = 0; y < h; ++y) {
+            if (!mask.data[size_t(y) * w + x]) last = y;
+            row[size_t(y) * w + x] = last;
+        }
+        last = -1;
+        for (int y = h - 1; y >= 0; --y) {
+            size_t i = size_t(y) * w + x;
+            if (!mask.data[i]) last = y;
+            int up = row[i];
+            if (last >= 0 && (up < 0 || last - y < y - up)) row[i] = last;
+        }
+    }
+
+    // Stage 2, per row: lower envelope of the parabolas
+    // f_u(x) = (x - u)^2 + g(u)^2, g(u) = vertical distance in column u.
+    std::vector<int64_t> g2(w);
+    std::vector<int> s(w), t(w), cols;
+    std::vector<int32_t> r(w);
+    cols.reserve(w);
+    for (int y = 0; y < h; ++y) {
+        int32_t* out = row.data() + size_t(y) * w;
+        std::copy(out, out + w, r.begin());
+        cols.clear();
+        for (int u = 0; u < w; ++u) {
+            if (r[u] < 0) continue;
+            int64_t d = y - r[u];
+            g2[u] = d * d;
+            cols.push_back(u);
+        }
+        if (cols.empty()) continue;
+        auto f = [&](int x, int u) { return int64_t(x - u) * (x - u) + g2[u]; };
+        // Separator: the first x at which u's parabola is below i's (i < u).
+        auto sep = [&](int i, int u) {
+            int64_t num = int64_t(u) * u - int64_t(i) * i + g2[u] - g2[i];
+            int64_t den = 2 * int64_t(u - i);
+            int64_t q = num / den;
+            if (num % den != 0 && num < 0) --q;  // floor division
+            return q;
+        };
+        int q = 0;
+        s[0] = cols[0];
+        t[0] = 0;
+        for (size_t k = 1; k < cols.size(); ++k) {
+            int u = cols[k];
+            while (q >= 0 && f(t[q], s[q]) > f(t[q], u)) --q;
+            if (q < 0) {
+                q = 0;
+                s[0] = u;
+                t[0] = 0;
+            } else {
+                int64_t wpos = 1 + sep(s[q], u);
+                if (wpos < w) {
+                    ++q;
+                    s[q] = u;
+                    t[q] = int(wpos);
+                }
+            }
+        }
+        for (int x = w - 1; x >= 0; --x) {
+            out[x] = r[s[q]] * w + s[q];
+            if (x == t[q]) --q;
+        }
+    }
+    return row;
+}
+
+}  // namespace satinflow

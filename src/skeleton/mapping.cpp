@@ -1,0 +1,74 @@
+#include "skeleton/mapping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace satinflow {
+
+void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
+                   const std::vector<double>& q_of) {
+    const int w = shape.mask.width, h = shape.mask.height;
+    shape.mapping.assign(shape.curves.size(), {});
+    shape.boundary_mapping.assign(shape.boundary_curves.size(), {});
+    // (boundary curve, skeleton curve) -> accumulated ranges
+    std::map<std::pair<int, int>, BoundaryMapping> acc;
+    for (const auto& sc : shape.curves) {
+        const auto& chain = shape.chains[sc.chain];
+        auto& samples = shape.mapping[sc.id];
+        for (size_t k = 0; k < sc.t.size(); ++k) {
+            const Pixel p = chain.pixels[(sc.first + k) % chain.pixels.size()];
+            MappingSample ms;
+            ms.t = sc.t[k];
+            ms.pixel = p;
+            const Vec2 c = sc.bezier.eval(ms.t);
+            Vec2 tan = sc.bezier.derivative(ms.t);
+            if (norm2(tan) < 1e-12) tan = sc.bezier.p[3] - sc.bezier.p[0];
+            // Candidates: feature points of the pixel and its 8 neighbours; on
+            // each side the most perpendicular one.
+            double best_left = -1, best_right = -1;
+            const int lx = p.x - shape.origin.x, ly = p.y - shape.origin.y;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int x = lx + dx, y = ly + dy;
+                    if (x < 0 || y < 0 || x >= w || y >= h) continue;
+                    int f = shape.feature[size_t(y) * w + x];
+                    if (f < 0 || curve_of[f] < 0) continue;
+                    Vec2 fp{double(f % w + shape.origin.x), double(f / w + shape.origin.y)};
+                    Vec2 v = fp - c;
+                    double len = norm(v);
+                    if (len < 1e-9 || norm2(tan) < 1e-12) continue;
+                    double side = cross(tan, v) / (len * norm(tan));
+                    FeaturePoint pt{fp, curve_of[f], q_of[f]};
+                    // y points down: a negative cross product is on the left.
+                    if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
+                    if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
+                }
+            }
+            for (const auto* fpp : {&ms.left, &ms.right}) {
+                if (!*fpp) continue;
+                auto key = std::make_pair((*fpp)->curve, sc.id);
+                auto it = acc.find(key);
+                if (it == acc.end()) {
+                    BoundaryMapping bm;
+                    bm.skeleton_curve = sc.id;
+                    bm.t_min = bm.t_max = ms.t;
+                    bm.q_min = bm.q_max = (*fpp)->q;
+                    bm.samples = 1;
+                    acc.emplace(key, bm);
+                } else {
+                    auto& bm = it->second;
+                    bm.t_min = std::min(bm.t_min, ms.t);
+                    bm.t_max = std::max(bm.t_max, ms.t);
+                    bm.q_min = std::min(bm.q_min, (*fpp)->q);
+                    bm.q_max = std::max(bm.q_max, (*fpp)->q);
+                    ++bm.samples;
+                }
+            }
+            samples.push_back(ms);
+        }
+    }
+    for (auto& [key, bm] : acc) shape.boundary_mapping[key.first].push_back(bm);
+}
+
+}  // namespace satinflow

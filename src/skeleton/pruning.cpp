@@ -1,0 +1,68 @@
+#include "skeleton/pruning.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skeleton/skeleton_graph.hpp"
+#include "skeleton/thinning.hpp"
+
+namespace satinflow {
+
+PruneStats prune_branches(Mask& skel, const std::vector<int64_t>& distance2, double s) {
+    PruneStats st;
+    const int w = skel.width;
+    auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
+    while (true) {
+        SkeletonGraph g = build_skeleton_graph(skel);
+        // Candidate end branches per junction.
+        std::vector<std::vector<int>> candidates(g.nodes.size());
+        for (auto& c : g.chains) {
+            if (c.loop()) continue;
+            const auto& a = g.nodes[c.from];
+            const auto& b = g.nodes[c.to];
+            if ((a.kind == NodeKind::end) == (b.kind == NodeKind::end)) continue;
+            const bool end_first = a.kind == NodeKind::end;
+            const int junction = end_first ? c.to : c.from;
+            const Pixel ep = end_first ? c.pixels.front() : c.pixels.back();
+            const Pixel bp = end_first ? c.pixels.back() : c.pixels.front();
+            const Pixel bb = c.pixels.size() > 2
+                                 ? (end_first ? c.pixels[c.pixels.size() - 2] : c.pixels[1])
+                                 : bp;
+            const double r = std::sqrt(double(std::max(d2(bp), d2(bb))));
+            if (distance(ep.vec(), bp.vec()) <= s * r) candidates[junction].push_back(c.id);
+        }
+        int removed = 0;
+        for (size_t j = 0; j < g.nodes.size(); ++j) {
+            auto& cand = candidates[j];
+            if (cand.empty()) continue;
+            // Chain ends at this junction that are not candidates (a loop
+            // through the junction counts twice).
+            int others = 0;
+            for (int cid : g.nodes[j].chains)
+                if (std::find(cand.begin(), cand.end(), cid) == cand.end()) ++others;
+            if (others == 0) {
+                // Keep the two longest (ties: lower chain id).
+                std::stable_sort(cand.begin(), cand.end(), [&](int x, int y) {
+                    return g.chains[x].pixels.size() > g.chains[y].pixels.size();
+                });
+                cand.erase(cand.begin(), cand.begin() + std::min<size_t>(2, cand.size()));
+            }
+            for (int cid : cand) {
+                const auto& c = g.chains[cid];
+                for (auto& p : c.pixels) {
+                    bool in_junction = false;
+                    for (auto& q : g.nodes[j].pixels) in_junction = in_junction || q == p;
+                    if (!in_junction) skel.at(p.x, p.y) = 0;
+                }
+                ++removed;
+            }
+        }
+        ++st.sweeps;
+        if (removed == 0) break;
+        st.branches_removed += removed;
+        thin_to_one_pixel(skel);
+    }
+    return st;
+}
+
+}  // namespace satinflow

@@ -1,0 +1,25 @@
+// Branch pruning (thesis 3.1.5, Eq. 3.5): a branch from an end point ep to a
+// branch point bp, with no other branch point between, is removed (bp kept)
+// when |ep - bp| <= s * r, where r is the radius of the maximal disk at the
+// junction: r^2 = max(D(bp), D(bb)), bb the branch pixel next to bp. Repeated
+// until nothing changes. Only end branches are ever removed, so the skeleton
+// stays connected and no loop opens; a junction whose every branch would go
+// keeps its two longest, so a shape never loses its whole skeleton.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "satinflow/image.hpp"
+
+namespace satinflow {
+
+struct PruneStats {
+    int sweeps = 0;
+    int branches_removed = 0;
+};
+
+// `skeleton` is thin; `distance2` the squared distance to the background.
+PruneStats prune_branches(Mask& skeleton, const std::vector<int64_t>& distance2, double s);
+
+}  // namespace satinflow

@@ -1,0 +1,47 @@
+// Each disk is written as one interval per row into a per-row difference
+// array, so the cost is the image size plus the sum of the disks' diameters.
+#include "skeleton/reconstruction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace satinflow {
+
+double reconstruction_error(const Mask& shape, const Mask& skeleton,
+                            const std::vector<int64_t>& distance2) {
+    const int w = shape.width, h = shape.height;
+    std::vector<int32_t> diff(size_t(w + 1) * h, 0);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            if (!skeleton.at(x, y)) continue;
+            const int64_t d = distance2[size_t(y) * w + x];
+            const int r = int(std::ceil(std::sqrt(double(d))));
+            for (int dy = -r; dy <= r; ++dy) {
+                int yy = y + dy;
+                if (yy < 0 || yy >= h) continue;
+                int64_t rest = d - int64_t(dy) * dy;  // need dx^2 < rest
+                if (rest <= 0) continue;
+                int64_t half = int64_t(std::sqrt(double(rest)));
+                while (half * half >= rest) --half;
+                while ((half + 1) * (half + 1) < rest) ++half;
+                int x0 = std::max<int64_t>(0, x - half), x1 = std::min<int64_t>(w - 1, x + half);
+                diff[size_t(yy) * (w + 1) + x0] += 1;
+                diff[size_t(yy) * (w + 1) + x1 + 1] -= 1;
+            }
+        }
+    }
+    size_t area = 0, missed = 0;
+    for (int y = 0; y < h; ++y) {
+        int32_t run = 0;
+        for (int x = 0; x < w; ++x) {
+            run += diff[size_t(y) * (w + 1) + x];
+            if (shape.at(x, y)) {
+                ++area;
+                if (run <= 0) ++missed;
+            }
+        }
+    }
+    return area ? double(missed) / double(area) : 0.0;
+}
+
+}  // namespace satinflow

@@ -1,0 +1,147 @@
+// One shape from its mask to its vectorized skeleton and mapping: the steps of
+// thesis chapter 3 in the order the data flows.
+#include <chrono>
+
+#include "contour/fit.hpp"
+#include "contour/trace.hpp"
+#include "raster/components.hpp"
+#include "satinflow/skeleton.hpp"
+#include "skeleton/feature_transform.hpp"
+#include "skeleton/mapping.hpp"
+#include "skeleton/medial_axis.hpp"
+#include "skeleton/pruning.hpp"
+#include "skeleton/reconstruction.hpp"
+#include "skeleton/skeleton_graph.hpp"
+#include "skeleton/thinning.hpp"
+#include "skeleton/vectorize.hpp"
+
+namespace satinflow {
+
+StageTimes& StageTimes::operator+=(const StageTimes& o) {
+    contour_ms += o.contour_ms;
+    feature_transform_ms += o.feature_transform_ms;
+    medial_axis_ms += o.medial_axis_ms;
+    thinning_ms += o.thinning_ms;
+    pruning_ms += o.pruning_ms;
+    vectorization_ms += o.vectorization_ms;
+    mapping_ms += o.mapping_ms;
+    return *this;
+}
+
+namespace {
+
+class Stopwatch {
+public:
+    double lap() {
+        auto now = std::chrono::steady_clock::now();
+        double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+        last_ = now;
+        return ms;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+Pixel shift(Pixel p, Pixel o) { return {p.x + o.x, p.y + o.y}; }
+
+}  // namespace
+
+ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOptions& o, int index) {
+    ShapeSkeleton s;
+    s.index = index;
+    s.origin = origin;
+    s.mask = crop;
+    s.area = crop.count();
+    const int w = crop.width, h = crop.height;
+    const size_t npix = size_t(w) * h;
+    Stopwatch clock;
+
+    // 1. Contours and boundary curves with IDs.
+    std::vector<int32_t> curve_of(npix, -1);
+    std::vector<double> q_of(npix, 0.0);
+    ContourFitOptions fit_options{o.T, o.linear};
+    for (auto& traced : trace_contours(crop)) {
+        std::vector<Vec2> loop(traced.pixels.size());
+        for (size_t i = 0; i < loop.size(); ++i) loop[i] = shift(traced.pixels[i], origin).vec();
+        ContourFit fit = fit_closed_contour(loop, fit_options);
+        Contour c;
+        c.hole = traced.hole;
+        const int base = int(s.boundary_curves.size());
+        for (auto& piece : fit.pieces) {
+            BoundaryCurve bc;
+            bc.id = int(s.boundary_curves.size());
+            bc.contour = int(s.contours.size());
+            bc.bezier = piece.bezier;
+            bc.first = piece.first;
+            bc.count = piece.count;
+            c.curves.push_back(bc.id);
+            s.boundary_curves.push_back(bc);
+        }
+        for (size_t i = 0; i < traced.pixels.size(); ++i) {
+            const Pixel p = traced.pixels[i];
+            const int id = base + fit.piece_of[i];
+            c.pixels.push_back({shift(p, origin), id, fit.t[i]});
+            curve_of[size_t(p.y) * w + p.x] = id;
+            q_of[size_t(p.y) * w + p.x] = fit.t[i];
+        }
+        s.contours.push_back(std::move(c));
+    }
+    s.holes = int(s.contours.size()) - 1;
+    s.times.contour_ms = clock.lap();
+
+    // 2. Feature transform.
+    s.feature = feature_transform(crop);
+    std::vector<int64_t> d2(npix, 0);
+    for (size_t i = 0; i < npix; ++i)
+        d2[i] = s.feature[i] < 0 ? 0 : feature_distance2(w, int32_t(i), s.feature[i]);
+    s.times.feature_transform_ms = clock.lap();
+
+    // 3. Integer medial axis with the boundary-ID rule.
+    Mask ima = integer_medial_axis(crop, s.feature, curve_of);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (ima.at(x, y)) s.medial_axis.push_back({x + origin.x, y + origin.y});
+    s.times.medial_axis_ms = clock.lap();
+
+    // Thin skeleton with the shape's topology.
+    Mask skel = thin_skeleton(crop, ima, d2);
+    s.times.thinning_ms = clock.lap();
+
+    // 4-5. Graph and pruning.
+    prune_branches(skel, d2, o.s);
+    SkeletonGraph g = build_skeleton_graph(skel);
+    for (auto& n : g.nodes) {
+        for (auto& p : n.pixels) p = shift(p, origin);
+        n.position = n.position + origin.vec();
+    }
+    for (auto& c : g.chains)
+        for (auto& p : c.pixels) p = shift(p, origin);
+    s.nodes = std::move(g.nodes);
+    s.chains = std::move(g.chains);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (skel.at(x, y)) s.skeleton_pixels.push_back({x + origin.x, y + origin.y});
+    for (auto& n : s.nodes) {
+        if (n.chains.empty()) continue;
+        if (n.kind == NodeKind::end) ++s.end_points;
+        else ++s.branch_points;
+    }
+    s.components = count_components8(skel);
+    s.cycles = count_holes4(skel);
+    s.skeleton_vanished = s.chains.empty();
+    s.reconstruction_error = reconstruction_error(crop, skel, d2);
+    s.times.pruning_ms = clock.lap();
+
+    // 6. Vectorization.
+    RadiusField radius{&d2, origin, w};
+    s.curves = vectorize_chains(s.chains, radius, o.vector_T > 0 ? o.vector_T : o.T);
+    s.times.vectorization_ms = clock.lap();
+
+    // 8. Boundary-skeleton mapping.
+    if (o.mapping) build_mapping(s, curve_of, q_of);
+    s.times.mapping_ms = clock.lap();
+    return s;
+}
+
+}  // namespace satinflow

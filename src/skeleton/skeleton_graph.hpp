@@ -1,0 +1,23 @@
+// The skeleton as a graph (thesis 3.1.5): end points (one neighbour), branch
+// points (three or more; 8-adjacent branch pixels form one junction), the
+// pixel chains between them and pure loops. Positions are crop pixels.
+#pragma once
+
+#include <vector>
+
+#include "satinflow/geometry.hpp"
+#include "satinflow/image.hpp"
+#include "satinflow/skeleton.hpp"
+
+namespace satinflow {
+
+struct SkeletonGraph {
+    std::vector<SkeletonNode> nodes;
+    std::vector<SkeletonChain> chains;
+};
+
+// `skeleton` must be thin (as made by thin_skeleton). An isolated pixel is an
+// end node without chains.
+SkeletonGraph build_skeleton_graph(const Mask& skeleton);
+
+}  // namespace satinflow

@@ -1,0 +1,30 @@
+// Vectorization of the skeleton (thesis 3.1.6): every pixel chain fitted by
+// least-squares cubic Bezier curves, split at the pixel of largest distance
+// dmax while Eq. 3.6 asks for it: a curve is split when dmax exceeds the
+// smaller of the threshold T and the local radius |fp - p|, so thin parts are
+// followed closely and no curve strays far from its chain. A loop is first cut
+// in two at the pixel farthest from its start.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "satinflow/skeleton.hpp"
+
+namespace satinflow {
+
+struct RadiusField {
+    const std::vector<int64_t>* distance2 = nullptr;  // squared distance, crop-indexed
+    Pixel origin;                                      // crop origin
+    int width = 0;                                     // crop width
+    double at(Pixel p) const {
+        return std::sqrt(double((*distance2)[size_t(p.y - origin.y) * width + (p.x - origin.x)]));
+    }
+};
+
+// Chains in working-image pixels; curves get ids from 0 in chain order.
+std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& chains,
+                                            const RadiusField& radius, double T);
+
+}  // namespace satinflow

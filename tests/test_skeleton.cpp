@@ -1,0 +1,324 @@
+// The skeleton stage against independent truths: brute-force distances,
+// topology (components and holes kept), the authors' reference result on B,
+// stability under rotation and noise.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "contour/trace.hpp"
+#include "raster/components.hpp"
+#include "raster/foreground.hpp"
+#include "raster/image_io.hpp"
+#include "satinflow/pipeline.hpp"
+#include "skeleton/feature_transform.hpp"
+#include "skeleton/skeleton_graph.hpp"
+#include "skeleton/thinning.hpp"
+#include "test_support.hpp"
+
+using namespace satinflow;
+using namespace satinflow::test;
+
+namespace {
+
+Mask load_mask(const std::filesystem::path& p) {
+    Image img = load_image(p.string(), {});
+    return threshold_weight(foreground_weight(img, {}));
+}
+
+// Exact squared distance to the nearest background pixel, by a per-row scan:
+// for every row, the nearest background pixel of that row to the left and
+// right of x is known, so the minimum over rows is exact.
+std::vector<int64_t> distance2_by_rows(const Mask& m) {
+    const int w = m.width, h = m.height;
+    std::vector<int> left(size_t(w) * h), right(size_t(w) * h);
+    for (int y = 0; y < h; ++y) {
+        int last = -1;
+        for (int x = 0; x < w; ++x) {
+            if (!m.at(x, y)) last = x;
+            left[size_t(y) * w + x] = last;
+        }
+        last = -1;
+        for (int x = w - 1; x >= 0; --x) {
+            if (!m.at(x, y)) last = x;
+            right[size_t(y) * w + x] = last;
+        }
+    }
+    std::vector<int64_t> out(size_t(w) * h, -1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int64_t best = -1;
+            for (int yy = 0; yy < h; ++yy) {
+                int64_t dy2 = int64_t(yy - y) * (yy - y);
+                if (best >= 0 && dy2 >= best) {
+                    if (yy > y) break;
+                    continue;
+                }
+                for (int c : {left[size_t(yy) * w + x], right[size_t(yy) * w + x]}) {
+                    if (c < 0) continue;
+                    int64_t d = dy2 + int64_t(c - x) * (c - x);
+                    if (best < 0 || d < best) best = d;
+                }
+            }
+            out[size_t(y) * w + x] = best;
+        }
+    return out;
+}
+
+void expect_feature_transform_exact(const Mask& m, const std::string& what) {
+    auto ft = feature_transform(m);
+    auto truth = distance2_by_rows(m);
+    size_t bad = 0;
+    for (size_t i = 0; i < ft.size(); ++i) {
+        ASSERT_GE(ft[i], 0);
+        ASSERT_EQ(m.data[ft[i]], 0) << what << ": feature point is not background";
+        if (feature_distance2(m.width, int32_t(i), ft[i]) != truth[i]) ++bad;
+    }
+    EXPECT_EQ(bad, 0u) << what;
+}
+
+PipelineOptions default_options() {
+    PipelineOptions o;
+    o.threads = 1;
+    return o;
+}
+
+SkeletonResult skeleton_of(const Mask& m, const PipelineOptions& o = default_options()) {
+    Image img;
+    img.width = m.width;
+    img.height = m.height;
+    img.channels = 1;
+    img.samples.resize(m.data.size());
+    for (size_t i = 0; i < m.data.size(); ++i) img.samples[i] = m.data[i] ? 65535 : 0;
+    // White shape on a black border: the border-colour rule picks the shape.
+    ForegroundOptions fg;
+    PipelineOptions oo = o;
+    oo.foreground = fg;
+    // An all-shape border would be read as background: pad with black.
+    Image padded;
+    padded.width = img.width + 2;
+    padded.height = img.height + 2;
+    padded.channels = 1;
+    padded.samples.assign(size_t(padded.width) * padded.height, 0);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            padded.samples[size_t(y + 1) * padded.width + x + 1] = img.samples[size_t(y) * img.width + x];
+    return skeletonize_image(padded, oo);
+}
+
+// Every shape keeps its topology: one skeleton component, cycles = holes.
+void expect_topology(const SkeletonResult& r, const std::string& what) {
+    ASSERT_FALSE(r.shapes.empty()) << what;
+    for (auto& s : r.shapes) {
+        EXPECT_EQ(s.components, 1) << what << " shape " << s.index;
+        EXPECT_EQ(s.cycles, s.holes) << what << " shape " << s.index;
+        EXPECT_EQ(s.holes, count_holes4(s.mask)) << what << " shape " << s.index;
+    }
+}
+
+}  // namespace
+
+TEST(FeatureTransform, EqualsBruteForceOnRandomMasks) {
+    for (unsigned seed = 0; seed < 3000; ++seed) {
+        int w = 1 + seed % 23, h = 1 + (seed / 23) % 19;
+        Mask m = random_mask(w, h, 0.4 + 0.5 * ((seed * 7919) % 100) / 100.0, seed);
+        m.at(int(seed % w), int(seed % h)) = 0;  // at least one background pixel
+        auto ft = feature_transform(m);
+        for (int i = 0; i < w * h; ++i) {
+            int64_t best = -1;
+            for (int j = 0; j < w * h; ++j) {
+                if (m.data[j]) continue;
+                int64_t d = feature_distance2(w, i, j);
+                if (best < 0 || d < best) best = d;
+            }
+            ASSERT_EQ(feature_distance2(w, i, ft[i]), best) << "seed " << seed << " pixel " << i;
+            ASSERT_EQ(m.data[ft[i]], 0);
+        }
+    }
+}
+
+TEST(FeatureTransform, NoBackgroundGivesMinusOne) {
+    Mask m(4, 3);
+    for (auto& v : m.data) v = 1;
+    for (auto f : feature_transform(m)) EXPECT_EQ(f, -1);
+}
+
+TEST(FeatureTransform, EqualsBruteForceOnSharedImages) {
+    auto files = shared_images();
+    ASSERT_FALSE(files.empty()) << "no images under " << shared_data();
+    for (auto& f : files) expect_feature_transform_exact(load_mask(f), f.filename().string());
+}
+
+TEST(Thinning, SimpleTableKnownCases) {
+    EXPECT_FALSE(is_simple(0x00));  // isolated
+    EXPECT_FALSE(is_simple(0xff));  // interior
+    EXPECT_TRUE(is_simple(0x01));   // end of a line
+    EXPECT_FALSE(is_simple(0x11));  // E and W: middle of a line
+    EXPECT_TRUE(is_simple(0x03));   // E and NE, adjacent
+    EXPECT_TRUE(is_simple(0x05));   // E and N, adjacent through the corner
+    EXPECT_FALSE(is_simple(0x0a));  // NE and NW: two components
+    EXPECT_TRUE(is_simple(0xfb));   // all but N: removal makes a notch
+}
+
+TEST(Thinning, SimpleTableMatchesDefinitionByRelabelling) {
+    // Independent check: removing a simple pixel keeps the number of
+    // components and holes of its 3x3 neighbourhood (padded) unchanged, and a
+    // non-simple one changes them, for all 256 neighbourhoods.
+    for (int code = 0; code < 256; ++code) {
+        const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
+        Mask m(7, 7);
+        m.at(3, 3) = 1;
+        for (int k = 0; k < 8; ++k)
+            if (code & (1 << k)) m.at(3 + dx[k], 3 + dy[k]) = 1;
+        int c0 = count_components8(m), h0 = count_holes4(m);
+        m.at(3, 3) = 0;
+        int c1 = count_components8(m), h1 = count_holes4(m);
+        bool keeps = c0 == c1 && h0 == h1 && code != 0;
+        EXPECT_EQ(is_simple(uint8_t(code)), keeps) << "code " << code;
+    }
+}
+
+TEST(SkeletonGraph, CountsOnHandDrawnShapes) {
+    // A plus sign: one junction, four ends.
+    Mask plus(11, 11);
+    for (int i = 1; i < 10; ++i) plus.at(5, i) = plus.at(i, 5) = 1;
+    auto g = build_skeleton_graph(plus);
+    int ends = 0, branches = 0;
+    for (auto& n : g.nodes) (n.kind == NodeKind::end ? ends : branches)++;
+    EXPECT_EQ(ends, 4);
+    EXPECT_EQ(branches, 1);
+    EXPECT_EQ(g.chains.size(), 4u);
+    // A square ring: one pure loop.
+    Mask ring(8, 8);
+    for (int i = 1; i < 7; ++i) ring.at(i, 1) = ring.at(i, 6) = ring.at(1, i) = ring.at(6, i) = 1;
+    thin_to_one_pixel(ring);
+    g = build_skeleton_graph(ring);
+    EXPECT_TRUE(g.nodes.empty());
+    ASSERT_EQ(g.chains.size(), 1u);
+    EXPECT_TRUE(g.chains[0].loop());
+    // Every skeleton pixel lies on some chain or node.
+    size_t covered = 0;
+    for (auto& c : g.chains) covered += c.pixels.size();
+    EXPECT_EQ(covered, ring.count());
+}
+
+TEST(Skeleton, AuthorsB) {
+    auto path = shared_data() / "asolis" / "B.png";
+    auto r = skeletonize_file(path.string(), default_options());
+    ASSERT_EQ(r.shapes.size(), 1u);
+    auto& s = r.shapes[0];
+    EXPECT_EQ(s.holes, 2);
+    EXPECT_EQ(s.components, 1);
+    EXPECT_EQ(s.cycles, 2);
+    std::printf("B: %zu skeleton pixels, %d end points, %d branch points, RE %.3f%%\n",
+                s.skeleton_pixels.size(), s.end_points, s.branch_points, 100 * s.reconstruction_error);
+    // The authors: 2 end points, 4 branch points, RE 0.68 %.
+    EXPECT_LE(std::abs(s.end_points - 2), 2);
+    EXPECT_LE(std::abs(s.branch_points - 4), 2);
+    EXPECT_LT(s.reconstruction_error, 0.01);
+    EXPECT_FALSE(s.curves.empty());
+}
+
+TEST(Skeleton, TopologyOnSharedImages) {
+    for (auto& f : shared_images()) {
+        auto r = skeletonize_file(f.string(), default_options());
+        expect_topology(r, f.filename().string());
+    }
+}
+
+TEST(Skeleton, TopologyOnSyntheticShapes) {
+    expect_topology(skeleton_of(disk_mask(64, 31.5, 31.5, 25)), "disk");
+    expect_topology(skeleton_of(ring_mask(80, 40, 40, 15, 35)), "ring");
+    expect_topology(skeleton_of(rect_mask(90, 50, 5, 5, 84, 44)), "rectangle");
+    expect_topology(skeleton_of(rect_mask(30, 30, 0, 0, 29, 29)), "square touching the border");
+    // Two rings and a disk inside one of them: three shapes.
+    Mask m = ring_mask(120, 40, 40, 20, 35);
+    Mask m2 = ring_mask(120, 90, 90, 10, 25);
+    Mask d = disk_mask(120, 40, 40, 10);
+    for (size_t i = 0; i < m.data.size(); ++i) m.data[i] |= m2.data[i] | d.data[i];
+    auto r = skeleton_of(m);
+    EXPECT_EQ(r.shapes.size(), 3u);
+    expect_topology(r, "nested");
+}
+
+TEST(Skeleton, TopologyOnLetters) {
+    for (const char* file : {"LiberationSans-Regular.ttf", "LiberationSerif-Regular.ttf", "LiberationSerif-Bold.ttf"}) {
+        std::string font = liberation_font(file);
+        ASSERT_FALSE(font.empty()) << file << " missing: install fonts-liberation";
+        for (int size : {40, 120}) {
+            for (double angle : {0.0, 30.0}) {
+                for (char32_t ch : U"ABeg8%&Q") {
+                    if (!ch) continue;
+                    Mask m = render_glyph(font, ch, size, angle);
+                    auto r = skeleton_of(m);
+                    expect_topology(r, std::string(file) + " " + char(ch) + " " + std::to_string(size));
+                }
+            }
+        }
+    }
+}
+
+TEST(Skeleton, RotationBy90KeepsCounts) {
+    Mask b = load_mask(shared_data() / "asolis" / "B.png");
+    auto r0 = skeleton_of(b);
+    Mask rot = b;
+    for (int k = 0; k < 4; ++k) {
+        rot = rotate90(rot);
+        auto r = skeleton_of(rot);
+        ASSERT_EQ(r.shapes.size(), 1u);
+        EXPECT_EQ(r.shapes[0].end_points, r0.shapes[0].end_points) << "rotation " << 90 * (k + 1);
+        EXPECT_EQ(r.shapes[0].branch_points, r0.shapes[0].branch_points) << "rotation " << 90 * (k + 1);
+        EXPECT_EQ(r.shapes[0].cycles, 2);
+    }
+}
+
+TEST(Skeleton, StableUnderRotationAndNoise) {
+    for (const char* name : {"asolis/B.png", "mpeg7/horse-1.png", "mpeg7/bird-1.png"}) {
+        Mask m = load_mask(shared_data() / name);
+        auto r0 = skeleton_of(m);
+        int e0 = 0;
+        for (auto& s : r0.shapes) e0 = std::max(e0, s.end_points);
+        for (double a : {15.0, 30.0, 45.0}) {
+            auto r = skeleton_of(rotate_mask(m, a));
+            int e = 0;
+            for (auto& s : r.shapes) e = std::max(e, s.end_points);
+            std::printf("%s rotated %g: end points %d (unrotated %d)\n", name, a, e, e0);
+            EXPECT_LE(e, 2 * e0 + 2) << name << " " << a;
+            EXPECT_GE(2 * e + 2, e0) << name << " " << a;
+        }
+        auto rn = skeleton_of(boundary_noise(m, 0.5, 7));
+        int en = 0;
+        for (auto& s : rn.shapes) en = std::max(en, s.end_points);
+        std::printf("%s with boundary noise: end points %d (clean %d)\n", name, en, e0);
+        EXPECT_LE(en, 3 * e0 + 4) << name << " noise";
+    }
+}
+
+TEST(Skeleton, Deterministic) {
+    auto path = (shared_data() / "mpeg7" / "deer-1.png").string();
+    PipelineOptions o1 = default_options(), o2 = default_options();
+    o2.threads = 4;
+    auto a = skeletonize_file(path, o1), b = skeletonize_file(path, o2);
+    ASSERT_EQ(a.shapes.size(), b.shapes.size());
+    for (size_t i = 0; i < a.shapes.size(); ++i) {
+        EXPECT_EQ(a.shapes[i].skeleton_pixels, b.shapes[i].skeleton_pixels);
+        ASSERT_EQ(a.shapes[i].curves.size(), b.shapes[i].curves.size());
+        for (size_t k = 0; k < a.shapes[i].curves.size(); ++k)
+            EXPECT_EQ(a.shapes[i].curves[k].bezier.p, b.shapes[i].curves[k].bezier.p);
+    }
+}
+
+TEST(Skeleton, TinyShapesAreKept) {
+    // One pixel, a 2x2 block and a small disk: each is a shape whose skeleton
+    // is reported, never dropped.
+    Mask one(5, 5);
+    one.at(2, 2) = 1;
+    auto r = skeleton_of(one);
+    ASSERT_EQ(r.shapes.size(), 1u);
+    EXPECT_TRUE(r.shapes[0].skeleton_vanished);
+    EXPECT_EQ(r.shapes[0].skeleton_pixels.size(), 1u);
+    EXPECT_EQ(r.shapes[0].components, 1);
+    auto r2 = skeleton_of(disk_mask(9, 4, 4, 2.5));
+    ASSERT_EQ(r2.shapes.size(), 1u);
+    EXPECT_GE(r2.shapes[0].skeleton_pixels.size(), 1u);
+    EXPECT_EQ(r2.shapes[0].components, 1);
+}

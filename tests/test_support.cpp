@@ -1,0 +1,40 @@
+#include "test_support.hpp"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <stdexcept>
+
+namespace satinflow::test {
+
+Mask render_glyph(const std::string& font_file, char32_t ch, int pixel_height, double degrees) {
+    FT_Library lib;
+    if (FT_Init_FreeType(&lib)) throw std::runtime_error("FreeType init");
+    FT_Face face;
+    if (FT_New_Face(lib, font_file.c_str(), 0, &face)) {
+        FT_Done_FreeType(lib);
+        throw std::runtime_error("cannot open font " + font_file);
+    }
+    FT_Set_Pixel_Sizes(face, 0, FT_UInt(pixel_height));
+    const double a = degrees * M_PI / 180.0;
+    FT_Matrix mat;
+    mat.xx = FT_Fixed(std::cos(a) * 0x10000);
+    mat.xy = FT_Fixed(-std::sin(a) * 0x10000);
+    mat.yx = FT_Fixed(std::sin(a) * 0x10000);
+    mat.yy = FT_Fixed(std::cos(a) * 0x10000);
+    FT_Set_Transform(face, &mat, nullptr);
+    Mask m;
+    if (FT_Load_Char(face, FT_ULong(ch), FT_LOAD_RENDER) == 0) {
+        const FT_Bitmap& bm = face->glyph->bitmap;
+        const int margin = 4;
+        m = Mask(int(bm.width) + 2 * margin, int(bm.rows) + 2 * margin);
+        for (unsigned y = 0; y < bm.rows; ++y)
+            for (unsigned x = 0; x < bm.width; ++x)
+                m.at(int(x) + margin, int(y) + margin) = bm.buffer[y * bm.pitch + x] >= 128;
+    }
+    FT_Done_Face(face);
+    FT_Done_FreeType(lib);
+    return m;
+}
+
+}  // namespace satinflow::test

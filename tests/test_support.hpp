@@ -1,0 +1,121 @@
+// Shapes and files for the tests: synthetic masks, rotated masks, letters
+// rendered with FreeType, and the shared test images.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "satinflow/image.hpp"
+
+namespace satinflow::test {
+
+inline std::filesystem::path shared_data() {
+    return std::filesystem::path(SATINFLOW_SOURCE_DIR) / ".." / "shared" / "data";
+}
+
+// Every PNG under ../shared/data except the authors' skeleton drawing.
+inline std::vector<std::filesystem::path> shared_images() {
+    std::vector<std::filesystem::path> out;
+    if (!std::filesystem::exists(shared_data())) return out;
+    for (auto& e : std::filesystem::recursive_directory_iterator(shared_data()))
+        if (e.path().extension() == ".png" && e.path().filename().string().find("skeleton") == std::string::npos)
+            out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+inline Mask disk_mask(int size, double cx, double cy, double r) {
+    Mask m(size, size);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            m.at(x, y) = (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r;
+    return m;
+}
+
+inline Mask ring_mask(int size, double cx, double cy, double r0, double r1) {
+    Mask m(size, size);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+            m.at(x, y) = d2 <= r1 * r1 && d2 >= r0 * r0;
+        }
+    return m;
+}
+
+inline Mask rect_mask(int w, int h, int x0, int y0, int x1, int y1) {
+    Mask m(w, h);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) m.at(x, y) = 1;
+    return m;
+}
+
+// Rotates a mask by `degrees` about its centre (nearest sample of a bilinear
+// weight), into a canvas large enough to hold it.
+inline Mask rotate_mask(const Mask& m, double degrees) {
+    const double a = degrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+    const int size = int(std::ceil(std::hypot(m.width, m.height))) + 4;
+    Mask out(size, size);
+    const double cx = (m.width - 1) / 2.0, cy = (m.height - 1) / 2.0, oc = (size - 1) / 2.0;
+    auto val = [&](int x, int y) { return double(m.get(x, y)); };
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            double dx = x - oc, dy = y - oc;
+            double sx = c * dx + s * dy + cx, sy = -s * dx + c * dy + cy;
+            int x0 = int(std::floor(sx)), y0 = int(std::floor(sy));
+            double fx = sx - x0, fy = sy - y0;
+            double v = val(x0, y0) * (1 - fx) * (1 - fy) + val(x0 + 1, y0) * fx * (1 - fy) +
+                       val(x0, y0 + 1) * (1 - fx) * fy + val(x0 + 1, y0 + 1) * fx * fy;
+            out.at(x, y) = v > 0.5;
+        }
+    return out;
+}
+
+// Rotation by 90 degrees clockwise, exact.
+inline Mask rotate90(const Mask& m) {
+    Mask out(m.height, m.width);
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x) out.at(m.height - 1 - y, x) = m.at(x, y);
+    return out;
+}
+
+// Flips a random share of the pixels that lie on the shape's edge.
+inline Mask boundary_noise(const Mask& m, double share, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    Mask out = m;
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x) {
+            bool edge = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) edge = edge || m.get(x + dx, y + dy) != m.get(x, y);
+            if (edge && u(rng) < share) out.at(x, y) = !m.at(x, y);
+        }
+    return out;
+}
+
+inline Mask random_mask(int w, int h, double density, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::bernoulli_distribution b(density);
+    Mask m(w, h);
+    for (auto& v : m.data) v = b(rng);
+    return m;
+}
+
+// Font files of Debian's fonts-liberation (or fonts-liberation2).
+inline std::string liberation_font(const std::string& file) {
+    for (const char* dir : {"/usr/share/fonts/truetype/liberation/", "/usr/share/fonts/truetype/liberation2/"}) {
+        std::string p = std::string(dir) + file;
+        if (std::filesystem::exists(p)) return p;
+    }
+    return {};
+}
+
+// A glyph rendered at `pixel_height` and rotated by `degrees`, with a margin,
+// thresholded at half coverage.
+Mask render_glyph(const std::string& font_file, char32_t ch, int pixel_height, double degrees = 0);
+
+}  // namespace satinflow::test
