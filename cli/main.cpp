@@ -76,9 +76,15 @@ int main(int argc, char** argv) {
 
     try {
         app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        int rc = app.exit(e);
-        return rc == 0 ? 0 : int(ExitCode::bad_input);
+        std::fprintf(stderr, "satinflow: %s (see --help)\n", e.what());
+        return int(ExitCode::bad_input);
     }
 
     try {

@@ -65,15 +65,18 @@ std::vector<int64_t> distance2_by_rows(const Mask& m) {
 }
 
 void expect_feature_transform_exact(const Mask& m, const std::string& what) {
-    auto ft = feature_transform(m);
+    std::vector<int32_t> d2;
+    auto ft = feature_transform(m, &d2);
     auto truth = distance2_by_rows(m);
-    size_t bad = 0;
+    size_t bad = 0, bad_d2 = 0;
     for (size_t i = 0; i < ft.size(); ++i) {
         ASSERT_GE(ft[i], 0);
         ASSERT_EQ(m.data[ft[i]], 0) << what << ": feature point is not background";
         if (feature_distance2(m.width, int32_t(i), ft[i]) != truth[i]) ++bad;
+        if (d2[i] != truth[i]) ++bad_d2;
     }
     EXPECT_EQ(bad, 0u) << what;
+    EXPECT_EQ(bad_d2, 0u) << what;
 }
 
 PipelineOptions default_options() {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "satinflow/image.hpp"
+#include "skeleton/thinning.hpp"
 
 namespace satinflow::test {
 
@@ -82,17 +83,27 @@ inline Mask rotate90(const Mask& m) {
     return out;
 }
 
-// Flips a random share of the pixels that lie on the shape's edge.
+// Flips a random share of the pixels on the shape's edge, each only when the
+// flip is topology-preserving (the pixel is simple for the shape or for its
+// complement), so the noise roughens the boundary without making holes or
+// specks.
 inline Mask boundary_noise(const Mask& m, double share, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 1);
     Mask out = m;
-    for (int y = 0; y < m.height; ++y)
-        for (int x = 0; x < m.width; ++x) {
+    for (int y = 1; y + 1 < m.height; ++y)
+        for (int x = 1; x + 1 < m.width; ++x) {
             bool edge = false;
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) edge = edge || m.get(x + dx, y + dy) != m.get(x, y);
-            if (edge && u(rng) < share) out.at(x, y) = !m.at(x, y);
+            if (!edge || u(rng) >= share) continue;
+            if (out.at(x, y)) {
+                if (is_simple(neighbourhood(out, x, y))) out.at(x, y) = 0;
+            } else {
+                // Adding p is topology-preserving when p is simple in the set with p.
+                out.at(x, y) = 1;
+                if (!is_simple(neighbourhood(out, x, y))) out.at(x, y) = 0;
+            }
         }
     return out;
 }

@@ -17,6 +17,15 @@ struct Span {
     int b = 0;  // next knot (b > a; indices taken modulo n)
 };
 
+// One Newton step towards the nearest point: t - f(t) / f'(t) with
+// f = (C(t) - p) . C'(t), clamped to [0, 1].
+double newton_step(const Bezier& c, Vec2 p, double t) {
+    const Vec2 d = c.eval(t) - p, d1 = c.derivative(t), d2 = c.second_derivative(t);
+    const double f = dot(d, d1), df = dot(d1, d1) + dot(d, d2);
+    if (std::abs(df) < 1e-12) return t;
+    return std::clamp(t - f / df, 0.0, 1.0);
+}
+
 class Fitter {
 public:
     Fitter(const std::vector<Vec2>& loop, const ContourFitOptions& o) : loop_(loop), o_(o) {}
@@ -28,41 +37,53 @@ public:
         for (int i = s.a; i <= s.b; ++i) pts_.push_back(loop_[i % n]);
     }
 
-    // Fits the gathered points; reparameterises once by nearest points when the
-    // first fit misses, which matters for strongly curved pieces.
+    // Fits the gathered points. Cubic pieces start from chord-length
+    // parameters, improved by Newton steps towards the nearest points while
+    // that lowers the error, which matters for strongly curved pieces.
     Bezier fit() {
-        if (o_.linear || pts_.size() < 3) return Bezier::line(pts_.front(), pts_.back());
-        t_ = chord_parameters(pts_);
+        const size_t n = pts_.size();
+        t_.resize(n);
+        if (o_.linear || n < 3) {
+            Bezier c = Bezier::line(pts_.front(), pts_.back());
+            for (size_t i = 0; i < n; ++i) t_[i] = nearest_point(c, pts_[i]).t;
+            return c;
+        }
+        auto t = chord_parameters(pts_);
+        std::copy(t.begin(), t.end(), t_.begin());
         Bezier c = fit_cubic(pts_, t_);
-        if (param_error(c) <= o_.T) return c;
-        for (int iter = 0; iter < 2; ++iter) {
-            for (size_t i = 1; i + 1 < pts_.size(); ++i) t_[i] = nearest_point(c, pts_[i]).t;
-            // Keep the parameters monotone and the ends fixed.
-            for (size_t i = 1; i + 1 < pts_.size(); ++i) t_[i] = std::max(t_[i], t_[i - 1]);
-            Bezier d = fit_cubic(pts_, t_);
-            if (max_distance(d, pts_) < max_distance(c, pts_)) c = d;
+        double err = param_error(c);
+        for (int iter = 0; iter < 3 && err > o_.T; ++iter) {
+            std::vector<double> t2 = t_;
+            for (size_t i = 1; i + 1 < n; ++i) t2[i] = newton_step(c, pts_[i], t2[i]);
+            for (size_t i = 1; i + 1 < n; ++i) t2[i] = std::max(t2[i], t2[i - 1]);
+            Bezier d = fit_cubic(pts_, t2);
+            std::swap(t_, t2);
+            double e2 = param_error(d);
+            if (e2 >= err) {
+                std::swap(t_, t2);
+                break;
+            }
+            c = d;
+            err = e2;
         }
         return c;
     }
 
-    // The worst pixel of the gathered points against c: (distance, index).
+    // The worst interior pixel against c, measured by the true (nearest
+    // point) distance, among the pixels whose parametric distance, an upper
+    // bound, exceeds T: (distance, index); (0, -1) when every pixel fits.
     std::pair<double, int> worst(const Bezier& c) const {
-        double best = -1.0;
+        double best = 0.0;
         int at = -1;
         for (size_t i = 1; i + 1 < pts_.size(); ++i) {
+            if (norm2(pts_[i] - c.eval(t_[i])) <= o_.T * o_.T) continue;
             double d = std::sqrt(nearest_point(c, pts_[i]).distance2);
-            if (d > best) { best = d; at = int(i); }
+            if (d > o_.T && d > best) { best = d; at = int(i); }
         }
-        return {std::max(best, 0.0), at};
+        return {best, at};
     }
 
-    bool fits(const Bezier& c) const {
-        if (pts_.size() <= 2) return true;
-        if (!o_.linear && !t_.empty() && t_.size() == pts_.size() && param_error(c) <= o_.T) return true;
-        return worst(c).first <= o_.T;
-    }
-
-    const std::vector<Vec2>& pts() const { return pts_; }
+    bool fits(const Bezier& c) const { return worst(c).second < 0; }
 
 private:
     double param_error(const Bezier& c) const {
@@ -115,9 +136,10 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
         stack.pop_back();
         fitter.gather(s);
         Bezier c = fitter.fit();
-        if (s.b - s.a + 1 > kMinSplit && !fitter.fits(c)) {
-            int k = s.a + fitter.worst(c).second;
-            if (k > s.a && k < s.b) {
+        if (s.b - s.a + 1 > kMinSplit) {
+            int at = fitter.worst(c).second;
+            int k = s.a + at;
+            if (at > 0 && k > s.a && k < s.b) {
                 stack.push_back({k, s.b});
                 stack.push_back({s.a, k});
                 continue;

@@ -6,7 +6,6 @@
 // that touches the shape, even at a corner only.
 #include "contour/trace.hpp"
 
-#include <cassert>
 #include <cstdint>
 
 namespace satinflow {
@@ -35,41 +34,16 @@ inline Pixel right_pixel(int cx, int cy, int d) {
     }
 }
 
-// 4-connected labelling of the background; returns the number of labels.
-int label_background(const Mask& m, std::vector<int32_t>& label) {
-    label.assign(m.data.size(), -1);
-    std::vector<int32_t> stack;
-    int n = 0;
-    for (int i = 0; i < int(m.data.size()); ++i) {
-        if (m.data[i] || label[i] >= 0) continue;
-        label[i] = n;
-        stack.push_back(i);
-        while (!stack.empty()) {
-            int j = stack.back();
-            stack.pop_back();
-            int x = j % m.width, y = j / m.width;
-            const int nb[4][2] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
-            for (auto& q : nb) {
-                if (q[0] < 0 || q[1] < 0 || q[0] >= m.width || q[1] >= m.height) continue;
-                int k = q[1] * m.width + q[0];
-                if (!m.data[k] && label[k] < 0) {
-                    label[k] = n;
-                    stack.push_back(k);
-                }
-            }
-        }
-        ++n;
-    }
-    return n;
-}
-
-std::vector<Pixel> follow(const Mask& m, int sx, int sy, int sd) {
+// Walks one contour from the east-going edge above pixel (sx, sy); marks the
+// pixels whose top edge it walked east along.
+std::vector<Pixel> follow(const Mask& m, int sx, int sy, int sd, std::vector<uint8_t>& top_done) {
     std::vector<Pixel> out;
     auto push = [&](Pixel p) {
         if (out.empty() || !(out.back() == p)) out.push_back(p);
     };
     int cx = sx, cy = sy, d = sd;
     do {
+        if (d == 0) top_done[size_t(cy) * m.width + cx] = 1;
         push(left_pixel(cx, cy, d));
         int nx = cx + kDx[d], ny = cy + kDy[d];
         Pixel al = left_pixel(nx, ny, d), ar = right_pixel(nx, ny, d);
@@ -91,21 +65,20 @@ std::vector<Pixel> follow(const Mask& m, int sx, int sy, int sd) {
 }  // namespace
 
 std::vector<TracedContour> trace_contours(const Mask& m) {
-    std::vector<int32_t> label;
-    int labels = label_background(m, label);
-    std::vector<uint8_t> done(labels, 0);
+    // Every contour walks east along the top edge of some shape pixel, and
+    // every such edge belongs to exactly one contour: start a walk at each
+    // such edge not yet walked, in raster order. The first is the outer
+    // contour, since the crop has background all around.
+    std::vector<uint8_t> top_done(m.data.size(), 0);
     std::vector<TracedContour> out;
-    // The first top edge in raster order belongs to the outer background,
-    // since the crop has background all around.
-    for (int y = 0; y < m.height; ++y) {
+    for (int y = 1; y < m.height; ++y) {
+        const uint8_t* row = m.data.data() + size_t(y) * m.width;
+        const uint8_t* above = row - m.width;
         for (int x = 0; x < m.width; ++x) {
-            if (!m.at(x, y) || y == 0 || m.at(x, y - 1)) continue;
-            int l = label[(y - 1) * m.width + x];
-            if (done[l]) continue;
-            done[l] = 1;
+            if (!row[x] || above[x] || top_done[size_t(y) * m.width + x]) continue;
             TracedContour c;
             c.hole = !out.empty();
-            c.pixels = follow(m, x, y, 0);
+            c.pixels = follow(m, x, y, 0, top_done);
             out.push_back(std::move(c));
         }
     }

@@ -1,6 +1,7 @@
 // Which pixels are the shape. The result is a weight in [0, 1] per pixel
 // (shape where the weight is over 0.5) so that resampling stays smooth.
-//  - alpha channel present: weight = alpha;
+//  - alpha channel present and not the same everywhere: weight = alpha (a
+//    constant alpha carries no shape and is ignored);
 //  - otherwise: the border colour is the most frequent colour on the image
 //    border, and the weight is the colour distance to it divided by the largest
 //    such distance in the image (anti-aliased edges land near 0.5);

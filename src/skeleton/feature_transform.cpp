@@ -4,8 +4,9 @@
 
 namespace satinflow {
 
-std::vector<int32_t> feature_transform(const Mask& mask) {
+std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* distance2) {
     const int w = mask.width, h = mask.height;
+    if (distance2) distance2->assign(size_t(w) * h, 0);
     if (w == 0 || h == 0) return {};
 
     // Stage 1, per column: the row of the nearest background pixel in the same
@@ -72,8 +73,10 @@ std::vector<int32_t> feature_transform(const Mask& mask) {
                 }
             }
         }
+        int32_t* d2 = distance2 ? distance2->data() + size_t(y) * w : nullptr;
         for (int x = w - 1; x >= 0; --x) {
             out[x] = r[s[q]] * w + s[q];
+            if (d2) d2[x] = int32_t(f(x, s[q]));
             if (x == t[q]) --q;
         }
     }

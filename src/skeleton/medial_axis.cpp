@@ -10,11 +10,11 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
         const uint8_t sx = shape.data[x], sy = shape.data[y];
         if (!sx && !sy) return;
         const int32_t fx = feature[x], fy = feature[y];
-        if (fx < 0 || fy < 0) return;
+        if (fx == fy || fx < 0 || fy < 0) return;
+        if (curve_of[fx] == curve_of[fy]) return;  // the common case: decided without coordinates
         const int fxx = fx % w, fxy = fx / w, fyx = fy % w, fyy = fy / w;
         const int64_t dx = fxx - fyx, dy = fxy - fyy;
         if (dx * dx + dy * dy <= 1) return;
-        if (curve_of[fx] == curve_of[fy]) return;
         const int64_t px = x % w, py = x / w, qx = y % w, qy = y / w;
         const int64_t c = dx * (fxx + fyx - px - qx) + dy * (fxy + fyy - py - qy);
         if (c >= 0 && sx) out.data[x] = 1;

@@ -8,7 +8,7 @@
 
 namespace satinflow {
 
-PruneStats prune_branches(Mask& skel, const std::vector<int64_t>& distance2, double s) {
+PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, double s) {
     PruneStats st;
     const int w = skel.width;
     auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };

@@ -20,6 +20,6 @@ struct PruneStats {
 };
 
 // `skeleton` is thin; `distance2` the squared distance to the background.
-PruneStats prune_branches(Mask& skeleton, const std::vector<int64_t>& distance2, double s);
+PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2, double s);
 
 }  // namespace satinflow

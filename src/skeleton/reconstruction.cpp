@@ -8,13 +8,13 @@
 namespace satinflow {
 
 double reconstruction_error(const Mask& shape, const Mask& skeleton,
-                            const std::vector<int64_t>& distance2) {
+                            const std::vector<int32_t>& distance2) {
     const int w = shape.width, h = shape.height;
     std::vector<int32_t> diff(size_t(w + 1) * h, 0);
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             if (!skeleton.at(x, y)) continue;
-            const int64_t d = distance2[size_t(y) * w + x];
+            const int64_t d = distance2[size_t(y) * w + x];  // widened for the row arithmetic
             const int r = int(std::ceil(std::sqrt(double(d))));
             for (int dy = -r; dy <= r; ++dy) {
                 int yy = y + dy;

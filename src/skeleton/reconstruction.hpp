@@ -11,6 +11,6 @@
 namespace satinflow {
 
 double reconstruction_error(const Mask& shape, const Mask& skeleton,
-                            const std::vector<int64_t>& distance2);
+                            const std::vector<int32_t>& distance2);
 
 }  // namespace satinflow

@@ -91,10 +91,8 @@ ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOp
     s.times.contour_ms = clock.lap();
 
     // 2. Feature transform.
-    s.feature = feature_transform(crop);
-    std::vector<int64_t> d2(npix, 0);
-    for (size_t i = 0; i < npix; ++i)
-        d2[i] = s.feature[i] < 0 ? 0 : feature_distance2(w, int32_t(i), s.feature[i]);
+    std::vector<int32_t> d2;
+    s.feature = feature_transform(crop, &d2);
     s.times.feature_transform_ms = clock.lap();
 
     // 3. Integer medial axis with the boundary-ID rule.

@@ -58,6 +58,12 @@ inline int popcount8(uint8_t c) { return __builtin_popcount(c); }
 }  // namespace
 
 uint8_t neighbourhood(const Mask& m, int x, int y) {
+    if (x > 0 && y > 0 && x + 1 < m.width && y + 1 < m.height) {
+        const uint8_t* p = m.data.data() + size_t(y) * m.width + x;
+        const int w = m.width;
+        return uint8_t((p[1] != 0) | (p[1 - w] != 0) << 1 | (p[-w] != 0) << 2 | (p[-1 - w] != 0) << 3 |
+                       (p[-1] != 0) << 4 | (p[w - 1] != 0) << 5 | (p[w] != 0) << 6 | (p[w + 1] != 0) << 7);
+    }
     uint8_t c = 0;
     for (int k = 0; k < 8; ++k)
         if (m.get(x + kDx[k], y + kDy[k])) c |= uint8_t(1u << k);
@@ -98,45 +104,43 @@ void thin_to_one_pixel(Mask& k) {
     }
 }
 
-Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int64_t>& distance2) {
+Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2) {
     const int w = shape.width, h = shape.height;
     Mask k = shape;
-    // Phase 1: distance-ordered removal of simple non-anchor pixels. A heap
-    // keyed by squared distance; a pixel whose neighbour is removed is
-    // queued again (at the current level at least), since it may have become
-    // simple.
-    // Only pixels next to the background start in the queue; the heap is
-    // ordered by (distance, index), which makes the result deterministic.
-    std::vector<uint8_t> queued(size_t(w) * h, 0);
-    using Item = std::pair<int64_t, int32_t>;
-    std::vector<Item> heap;
+    // Phase 1: removal of simple non-anchor pixels in order of increasing
+    // squared distance, with a bucket queue (one linked list per squared
+    // distance). A pixel whose neighbour is removed is queued again, at the
+    // current level at least, since it may have become simple. Only pixels
+    // next to the background start in the queue.
+    const size_t n = size_t(w) * h;
+    int32_t max_d2 = 0;
+    for (size_t i = 0; i < n; ++i)
+        if (k.data[i]) max_d2 = std::max(max_d2, distance2[i]);
+    std::vector<int32_t> head(size_t(max_d2) + 1, -1), next(n, -1);
+    std::vector<uint8_t> queued(n, 0);
+    auto push = [&](int32_t i, int32_t level) {
+        queued[i] = 1;
+        next[i] = head[level];
+        head[level] = i;
+    };
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             int i = y * w + x;
-            if (k.data[i] && !anchors.data[i] && neighbourhood(k, x, y) != 0xff) {
-                heap.push_back({distance2[i], i});
-                queued[i] = 1;
-            }
+            if (k.data[i] && !anchors.data[i] && neighbourhood(k, x, y) != 0xff) push(i, distance2[i]);
         }
-    auto cmp = [](const Item& a, const Item& b) { return a > b; };
-    std::make_heap(heap.begin(), heap.end(), cmp);
-    while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), cmp);
-        auto [d, i] = heap.back();
-        heap.pop_back();
-        queued[i] = 0;
-        if (!k.data[i]) continue;
-        int x = i % w, y = i / w;
-        if (!kSimple[neighbourhood(k, x, y)]) continue;
-        k.data[i] = 0;
-        for (int n = 0; n < 8; ++n) {
-            int nx = x + kDx[n], ny = y + kDy[n];
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            int j = ny * w + nx;
-            if (k.data[j] && !anchors.data[j] && !queued[j]) {
-                queued[j] = 1;
-                heap.push_back({std::max(d, distance2[j]), j});
-                std::push_heap(heap.begin(), heap.end(), cmp);
+    for (int32_t level = 0; level <= max_d2; ++level) {
+        while (head[level] >= 0) {
+            const int32_t i = head[level];
+            head[level] = next[i];
+            queued[i] = 0;
+            const int x = i % w, y = i / w;
+            if (!kSimple[neighbourhood(k, x, y)]) continue;
+            k.data[i] = 0;
+            for (int d = 0; d < 8; ++d) {
+                int nx = x + kDx[d], ny = y + kDy[d];
+                if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                int j = ny * w + nx;
+                if (k.data[j] && !anchors.data[j] && !queued[j]) push(j, std::max(level, distance2[j]));
             }
         }
     }

@@ -28,6 +28,6 @@ bool is_simple(uint8_t code);
 void thin_to_one_pixel(Mask& m);
 
 // `distance2` is the squared distance to the background of every pixel.
-Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int64_t>& distance2);
+Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2);
 
 }  // namespace satinflow

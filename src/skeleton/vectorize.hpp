@@ -15,7 +15,7 @@
 namespace satinflow {
 
 struct RadiusField {
-    const std::vector<int64_t>* distance2 = nullptr;  // squared distance, crop-indexed
+    const std::vector<int32_t>* distance2 = nullptr;  // squared distance, crop-indexed
     Pixel origin;                                      // crop origin
     int width = 0;                                     // crop width
     double at(Pixel p) const {

@@ -1,0 +1,53 @@
+// Least-squares cubic Bezier fitting with fixed end points: chord-length
+// parameters and the closed-form solution of the 2 x 2 normal equations for
+// the two inner control points.
+#include "geometry/bezier_fit.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace satinflow {
+
+std::vector<double> chord_parameters(std::span<const Vec2> pts) {
+    const std::size_t n = pts.size();
+    std::vector<double> t(n, 0.0);
+    if (n < 2) return t;
+    for (std::size_t i = 1; i < n; ++i) t[i] = t[i - 1] + distance(pts[i - 1], pts[i]);
+    const double total = t.back();
+    if (!(total > 0.0) || !std::isfinite(total)) {
+        // All points coincide (or the input is not finite): uniform spacing.
+        for (std::size_t i = 0; i < n; ++i) t[i] = double(i) / double(n - 1);
+        return t;
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i) t[i] /= total;
+    t.back() = 1.0;
+    return t;
+}
+
+Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t) {
+    const Vec2 p0 = pts.front();
+    const Vec2 p3 = pts.back();
+    if (pts.size() < 3 || t.size() != pts.size()) return Bezier::line(p0, p3);
+
+    double a1 = 0.0, a2 = 0.0, a12 = 0.0;
+    Vec2 c1, c2;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const double s = t[i], u = 1.0 - s;
+        const double b0 = u * u * u, b1 = 3.0 * u * u * s, b2 = 3.0 * u * s * s, b3 = s * s * s;
+        const Vec2 r = pts[i] - p0 * b0 - p3 * b3;  // residual the inner points must explain
+        a1 += b1 * b1;
+        a2 += b2 * b2;
+        a12 += b1 * b2;
+        c1 += r * b1;
+        c2 += r * b2;
+    }
+    const double scale = a1 * a2;
+    const double det = scale - a12 * a12;
+    if (!(scale > 0.0) || !(std::fabs(det) >= 1e-12 * scale)) return Bezier::line(p0, p3);
+
+    const Vec2 p1 = (c1 * a2 - c2 * a12) / det;
+    const Vec2 p2 = (c2 * a1 - c1 * a12) / det;
+    return Bezier{{p0, p1, p2, p3}};
+}
+
+}  // namespace satinflow

@@ -1,0 +1,296 @@
+// Nearest point on a cubic Bezier curve. The stationarity condition
+// (C(t) - q) . C'(t) = 0 is a quintic in Bernstein form; its roots in [0, 1]
+// are isolated by de Casteljau subdivision (Descartes' rule of signs on the
+// coefficients: no sign change means no root, one sign change means exactly
+// one), and each isolated root is polished by safeguarded Newton steps on the
+// original polynomial. The quintic path allocates nothing: its buffers are
+// fixed-size arrays on the stack.
+#include "geometry/bezier_nearest.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace satinflow {
+namespace {
+
+constexpr int kMaxDepth = 60;          // subdivision depth limit
+constexpr double kMinWidth = 1e-12;    // smallest interval that is still split
+constexpr double kDedupe = 1e-9;       // roots closer than this are merged
+constexpr double kTolerance = 1e-15;   // polishing stops below this step in t
+constexpr double kNoise = 64 * std::numeric_limits<double>::epsilon();  // relative noise level
+constexpr int kMaxPolish = 100;        // polishing iteration cap
+constexpr long kNodeBudget = 1L << 16; // subdivision node cap per call
+
+// Scratch doubles for a dynamic-degree polynomial of degree n: one
+// evaluation row plus two halves per subdivision level.
+constexpr std::size_t scratch_size(int n) {
+    return std::size_t(kMaxDepth + 2) * 2 * std::size_t(n + 1);
+}
+
+// Fixed-capacity ascending root list that drops near-duplicates of its last
+// entry (the solver emits roots in ascending order).
+struct FixedRoots {
+    static constexpr int kCapacity = 32;
+    std::array<double, kCapacity> t;
+    int count = 0;
+    void push(double x) {
+        if (count > 0 && x - t[count - 1] < kDedupe) return;
+        if (count < kCapacity) t[count++] = x;
+    }
+};
+
+struct VectorRoots {
+    std::vector<double> t;
+    void push(double x) {
+        if (!t.empty() && x - t.back() < kDedupe) return;
+        t.push_back(x);
+    }
+};
+
+constexpr int kDynamic = -1;
+
+// Root isolation and polishing for one polynomial. N is the degree when it is
+// known at compile time (all buffers then live on the stack) or kDynamic (the
+// buffers come from a caller's scratch area of scratch_size(n) doubles).
+//
+// Rounding makes a coefficient at a piece's end noisy when the polynomial
+// (nearly) vanishes there: such an end is reported as a root when its sign
+// disagrees with its neighbours, and a piece with a noisy end is split again
+// rather than polished, so that polishing only ever sees clean brackets.
+template <int N, class Sink>
+class RootSolver {
+    static constexpr bool kFixed = N >= 0;
+
+public:
+    RootSolver(const double* coef, int n, double* scratch, Sink& sink)
+        : orig_(coef), n_(n), scratch_(scratch), sink_(sink) {}
+
+    void run() {
+        const int n = degree();
+        double scale = 0.0;
+        for (int i = 0; i <= n; ++i) {
+            if (!std::isfinite(orig_[i])) return;
+            scale = std::fmax(scale, std::fabs(orig_[i]));
+        }
+        if (scale == 0.0) return;  // identically zero: no isolated roots
+        noise_ = kNoise * scale;
+        solve(orig_, 0.0, 1.0, 0, kFixed ? nullptr : scratch_ + (n + 1));
+    }
+
+private:
+    int degree() const {
+        if constexpr (kFixed) return N;
+        else return n_;
+    }
+
+    // Roots of the polynomial with local coefficients c on [a, b], ascending.
+    // `work` is the dynamic-degree scratch for this depth and below.
+    void solve(const double* c, double a, double b, int depth, double* work) {
+        const int n = degree();
+        ++nodes_;
+        // Exact zeros at the ends are roots there; dividing them out keeps
+        // the signs of the other coefficients, whose sign changes bound the
+        // number of interior roots (Descartes' rule for Bernstein forms).
+        int lo = 0;
+        while (lo <= n && c[lo] == 0.0) ++lo;
+        if (lo > n) return;  // vanishes on the whole piece
+        int hi = n;
+        while (c[hi] == 0.0) --hi;
+        int changes = 0, first_change = -1, last_change = -1;
+        for (int i = lo + 1, prev = lo; i <= hi; ++i) {
+            if (c[i] == 0.0) continue;
+            if ((c[i] > 0.0) != (c[prev] > 0.0)) {
+                ++changes;
+                if (first_change < 0) first_change = prev;
+                last_change = i;
+            }
+            prev = i;
+        }
+
+        if (lo > 0) sink_.push(a);
+        bool noisy = false, root_at_b = hi < n;
+        if (lo == 0 && std::fabs(c[0]) <= noise_) {
+            noisy = true;
+            if (first_change == 0) {  // the sign change sits on the end itself
+                sink_.push(a);
+                --changes;
+            }
+        }
+        if (hi == n && std::fabs(c[n]) <= noise_) {
+            noisy = true;
+            if (changes > 0 && last_change == n) {
+                root_at_b = true;
+                --changes;
+            }
+        }
+
+        if (changes == 1 && !noisy) {
+            // Exactly one simple root inside: start where the chord of the
+            // control polygon crosses zero.
+            const double k = lo + (hi - lo) * (c[lo] / (c[lo] - c[hi]));
+            const double s = polish(c, k / n, c[lo] > 0.0 ? 1 : -1, kTolerance / (b - a));
+            sink_.push(a + (b - a) * s);
+        } else if (changes >= 1) {
+            const double m = 0.5 * (a + b);
+            if (depth >= kMaxDepth || b - a < kMinWidth || nodes_ >= kNodeBudget) {
+                sink_.push(m);  // a root cluster or a multiple root
+            } else if constexpr (kFixed) {
+                std::array<double, N + 1> left, right;
+                subdivide(c, left.data(), right.data());
+                solve(left.data(), a, m, depth + 1, nullptr);
+                solve(right.data(), m, b, depth + 1, nullptr);
+            } else {
+                double* left = work;
+                double* right = work + (n + 1);
+                subdivide(c, left, right);
+                solve(left, a, m, depth + 1, right + (n + 1));
+                solve(right, m, b, depth + 1, right + (n + 1));
+            }
+        }
+        if (root_at_b) sink_.push(b);
+    }
+
+    // De Casteljau split at the middle into the two halves' coefficients;
+    // `right` doubles as the triangle's working row.
+    void subdivide(const double* c, double* left, double* right) const {
+        const int n = degree();
+        for (int i = 0; i <= n; ++i) right[i] = c[i];
+        left[0] = c[0];
+#pragma GCC unroll 16
+        for (int r = 1; r <= n; ++r) {
+#pragma GCC unroll 16
+            for (int i = 0; i + r <= n; ++i) right[i] = 0.5 * (right[i] + right[i + 1]);
+            left[r] = right[0];
+        }
+    }
+
+    // Value and first two derivatives of a piece's polynomial.
+    struct Jet {
+        double value, slope, curvature;
+    };
+
+    Jet evaluate(const double* c, double s) const {
+        if constexpr (kFixed) {
+            std::array<double, N + 1> row;
+            return casteljau(c, row.data(), s);
+        } else {
+            return casteljau(c, scratch_, s);
+        }
+    }
+
+    Jet casteljau(const double* c, double* row, double s) const {
+        const int n = degree();
+        for (int i = 0; i <= n; ++i) row[i] = c[i];
+        if (n == 0) return {row[0], 0.0, 0.0};
+        const double u = 1.0 - s;
+#pragma GCC unroll 16
+        for (int r = n; r >= 3; --r) {
+#pragma GCC unroll 16
+            for (int i = 0; i < r; ++i) row[i] = u * row[i] + s * row[i + 1];
+        }
+        double curvature = 0.0;
+        if (n >= 2) {
+            curvature = double(n) * (n - 1) * (row[2] - 2.0 * row[1] + row[0]);
+            row[0] = u * row[0] + s * row[1];
+            row[1] = u * row[1] + s * row[2];
+        }
+        return {u * row[0] + s * row[1], n * (row[1] - row[0]), curvature};
+    }
+
+    // The single sign change in (0, 1) of the piece with coefficients c,
+    // starting from s; sign_lo is its sign just right of 0. Newton steps,
+    // replaced by bisection whenever they leave the bracket or shrink too
+    // slowly. A Newton step ends the search once it, or the error it leaves
+    // (|p'' / 2p'| h^2 for a small step h), is below tol.
+    double polish(const double* c, double s, int sign_lo, double tol) const {
+        double lo = 0.0, hi = 1.0;
+        if (!(s > lo && s < hi)) s = 0.5;
+        double step = 1.0, prev_step = 1.0;
+        double width_mark = 1.0;
+        int stalled = 0;
+        for (int it = 0; it < kMaxPolish; ++it) {
+            const Jet p = evaluate(c, s);
+            if (p.value == 0.0) return s;
+            if ((p.value > 0.0) == (sign_lo > 0)) lo = s; else hi = s;
+            const double h = p.value / p.slope;
+            const double newton = s - h;
+            if (newton >= lo && newton <= hi &&
+                (std::fabs(h) <= tol ||
+                 (std::fabs(h) < 1e-6 && std::fabs(p.curvature) * (h * h) <= 2.0 * tol * std::fabs(p.slope)))) {
+                return newton;
+            }
+            // Guaranteed progress: bisect when the bracket has not halved
+            // for a few iterations.
+            if (hi - lo <= 0.5 * width_mark) {
+                width_mark = hi - lo;
+                stalled = 0;
+            } else {
+                ++stalled;
+            }
+            double next = newton;
+            if (!(next > lo && next < hi) || stalled >= 4 ||
+                std::fabs(2.0 * p.value) > std::fabs(prev_step * p.slope)) {
+                next = 0.5 * (lo + hi);
+            }
+            prev_step = step;
+            step = next - s;
+            if (std::fabs(step) <= tol || hi - lo <= tol) return next;
+            s = next;
+        }
+        return s;
+    }
+
+    const double* orig_;
+    int n_;
+    double* scratch_;  // dynamic degree: evaluation row, then two rows per level
+    Sink& sink_;
+    double noise_ = 0.0;
+    long nodes_ = 0;
+};
+
+}  // namespace
+
+std::vector<double> bernstein_roots(const std::vector<double>& coef) {
+    VectorRoots roots;
+    if (coef.empty()) return roots.t;
+    const int n = int(coef.size()) - 1;
+    std::vector<double> scratch(scratch_size(n));
+    RootSolver<kDynamic, VectorRoots>(coef.data(), n, scratch.data(), roots).run();
+    return roots.t;
+}
+
+NearestPoint nearest_point(const Bezier& c, Vec2 q) {
+    // f(t) = (C(t) - q) . C'(t) = sum_i sum_j dot(c_i, d_j) B_i^3 B_j^2, and
+    // B_i^3 B_j^2 = C(3,i) C(2,j) / C(5,i+j) B_{i+j}^5.
+    const Vec2 ci[4] = {c.p[0] - q, c.p[1] - q, c.p[2] - q, c.p[3] - q};
+    const Vec2 dj[3] = {(c.p[1] - c.p[0]) * 3.0, (c.p[2] - c.p[1]) * 3.0, (c.p[3] - c.p[2]) * 3.0};
+    constexpr double kBinom3[4] = {1, 3, 3, 1};
+    constexpr double kBinom2[3] = {1, 2, 1};
+    constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
+    std::array<double, 6> coef{};
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 3; ++j) coef[i + j] += dot(ci[i], dj[j]) * (kBinom3[i] * kBinom2[j]);
+    }
+    for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
+
+    FixedRoots roots;
+    RootSolver<5, FixedRoots>(coef.data(), 5, nullptr, roots).run();
+
+    // Candidates in ascending t, strict comparison: ties keep the smaller t.
+    NearestPoint best;
+    best.t = 0.0;
+    best.point = c.p[0];
+    best.distance2 = norm2(c.p[0] - q);
+    auto consider = [&](double t) {
+        const Vec2 p = c.eval(t);
+        const double d2 = norm2(p - q);
+        if (d2 < best.distance2) best = NearestPoint{t, p, d2};
+    };
+    for (int i = 0; i < roots.count; ++i) consider(roots.t[i]);
+    consider(1.0);
+    return best;
+}
+
+}  // namespace satinflow

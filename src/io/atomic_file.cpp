@@ -1,0 +1,101 @@
+// Atomic file replacement with POSIX calls (open/write/close) and
+// std::filesystem::rename; every step's error is checked.
+#include "io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <system_error>
+
+#include "satinflow/error.hpp"
+
+namespace satinflow {
+
+namespace {
+
+// Distinguishes temporary files of concurrent writes within one process.
+std::atomic<unsigned long> temp_counter{0};
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& reason) {
+    throw OutputError("cannot write " + path.string() + ": " + reason);
+}
+
+// Writes all of `data` to `fd`, retrying short writes and EINTR.
+// Returns 0 on success, else the errno value.
+int write_all(int fd, std::string_view data) {
+    const char* p = data.data();
+    size_t left = data.size();
+    while (left > 0) {
+        ssize_t n = ::write(fd, p, left);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return errno;
+        }
+        if (n == 0) return EIO;  // should not happen for regular files
+        p += n;
+        left -= size_t(n);
+    }
+    return 0;
+}
+
+}  // namespace
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
+    const std::filesystem::path name = path.filename();
+    if (name.empty() || name == "." || name == "..") fail(path, std::strerror(EISDIR));
+
+    // The temporary name keeps at most 200 bytes of the target's name, so that
+    // it stays within the usual 255-byte limit of a file name.
+    const std::string stem = name.string().substr(0, 200);
+    std::filesystem::path temp;
+    int fd = -1;
+    // O_EXCL never reuses an existing file; a stale one left by an earlier
+    // process with the same pid is skipped by trying the next counter value.
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+        temp = path.parent_path() / ("." + stem + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(temp_counter.fetch_add(1)));
+        fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST) break;
+    }
+    if (fd < 0) fail(path, std::strerror(errno));
+
+    // From here on, the temporary file exists and must go on any failure.
+    auto discard = [&](int err) {
+        ::unlink(temp.c_str());
+        fail(path, std::strerror(err));
+    };
+
+    if (int err = write_all(fd, data)) {
+        ::close(fd);
+        discard(err);
+    }
+    if (::close(fd) != 0) discard(errno);
+
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        ::unlink(temp.c_str());
+        fail(path, ec.message());
+    }
+}
+
+void ensure_directory(const std::filesystem::path& dir) {
+    if (dir.empty()) return;
+    auto fail_dir = [&](const std::string& reason) {
+        throw OutputError("cannot create directory " + dir.string() + ": " + reason);
+    };
+    std::error_code ec;
+    auto st = std::filesystem::status(dir, ec);
+    if (std::filesystem::is_directory(st)) return;
+    if (std::filesystem::exists(st)) fail_dir(std::strerror(ENOTDIR));
+    std::filesystem::create_directories(dir, ec);
+    if (ec) fail_dir(ec.message());
+    // create_directories reports success for some odd inputs; make sure.
+    if (!std::filesystem::is_directory(dir, ec)) fail_dir(ec ? ec.message() : std::strerror(ENOTDIR));
+}
+
+}  // namespace satinflow

@@ -1,0 +1,27 @@
+// JSON output of the `satinflow skeleton` command: the full data file (every
+// stage's result, deterministic: no timings) and a short summary (counts and
+// timings). The format is described in docs/skeleton-json.md and, for the
+// data file, docs/skeleton.schema.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "satinflow/pipeline.hpp"
+
+namespace satinflow {
+
+// Version of the data file format ("version" field).
+inline constexpr int skeleton_json_version = 1;
+
+// The full data file. Doubles are rounded to 4 decimals; the same result
+// always gives the same document (and the same dump()).
+nlohmann::json skeleton_to_json(const SkeletonResult& result);
+
+// The short summary: per-shape counts and the timings of the run.
+nlohmann::json skeleton_summary_json(const SkeletonResult& result);
+
+// A double rounded to 4 decimals for output; -0 becomes 0 and non-finite
+// values become null.
+nlohmann::json json_number(double v);
+
+}  // namespace satinflow

@@ -1,0 +1,159 @@
+// Foreground weights: how much each pixel belongs to the shape, by alpha, by
+// colour distance to the border colour, or by a luminance threshold (the
+// rules are documented in foreground.hpp). One refinement: an alpha channel
+// with the same value everywhere is ignored, since it cannot tell shape from
+// background (samples/B.png is grey+alpha, fully opaque, white on black).
+
+#include "raster/foreground.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "satinflow/error.hpp"
+
+namespace satinflow {
+namespace {
+
+constexpr double kMaxSample = 65535.0;
+
+// Number of colour channels (alpha excluded).
+int colour_channels(const Image& image) { return image.channels >= 3 ? 3 : 1; }
+
+// Luminance in [0, 1] of the colour channels of one pixel.
+double luminance(const uint16_t* p, int colour) {
+    if (colour == 1) return p[0] / kMaxSample;
+    return (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / kMaxSample;
+}
+
+// Packs up to three 16-bit colour channels into one key whose numeric order
+// is the lexicographic order of the channels.
+uint64_t colour_key(const uint16_t* p, int colour) {
+    if (colour == 1) return p[0];
+    return (uint64_t(p[0]) << 32) | (uint64_t(p[1]) << 16) | p[2];
+}
+
+// The most frequent colour over the pixels of the outer border (each pixel
+// counted once); ties go to the lexicographically smallest colour.
+uint64_t border_colour(const Image& image, int colour) {
+    const int w = image.width, h = image.height;
+    std::vector<uint64_t> keys;
+    keys.reserve(2 * size_t(w) + 2 * size_t(h));
+    for (int x = 0; x < w; ++x) {
+        keys.push_back(colour_key(image.pixel(x, 0), colour));
+        if (h > 1) keys.push_back(colour_key(image.pixel(x, h - 1), colour));
+    }
+    for (int y = 1; y + 1 < h; ++y) {
+        keys.push_back(colour_key(image.pixel(0, y), colour));
+        if (w > 1) keys.push_back(colour_key(image.pixel(w - 1, y), colour));
+    }
+    std::sort(keys.begin(), keys.end());
+    uint64_t best = keys.front();
+    size_t best_count = 0;
+    for (size_t i = 0; i < keys.size();) {
+        size_t j = i;
+        while (j < keys.size() && keys[j] == keys[i]) ++j;
+        if (j - i > best_count) {  // strict: the first (smallest) colour wins ties
+            best = keys[i];
+            best_count = j - i;
+        }
+        i = j;
+    }
+    return best;
+}
+
+// True when the image has an alpha channel that varies. A constant alpha
+// (typically fully opaque, as in many grey+alpha exports) says nothing about
+// the shape, so such an image is treated as if it had no alpha.
+bool alpha_varies(const Image& image) {
+    if (!image.has_alpha() || image.samples.empty()) return false;
+    const int channels = image.channels;
+    const uint16_t first = image.samples[channels - 1];
+    for (size_t i = channels - 1; i < image.samples.size(); i += channels)
+        if (image.samples[i] != first) return true;
+    return false;
+}
+
+void check_image(const Image& image) {
+    if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
+        image.samples.size() != size_t(image.width) * image.height * image.channels)
+        throw std::invalid_argument("foreground_weight: inconsistent image");
+}
+
+}  // namespace
+
+FloatRaster foreground_weight(const Image& image, const ForegroundOptions& options) {
+    check_image(image);
+    const bool use_threshold = !(options.threshold < 0.0);  // NaN counts as given
+    if (use_threshold && !(options.threshold <= 1.0))
+        throw InputError("threshold must be between 0 and 1, got " +
+                         std::to_string(options.threshold));
+
+    FloatRaster out;
+    out.width = image.width;
+    out.height = image.height;
+    const size_t n = size_t(image.width) * image.height;
+    out.values.assign(n, 0.0f);
+    if (n == 0) return out;
+
+    const int channels = image.channels;
+    const int colour = colour_channels(image);
+    const uint16_t* samples = image.samples.data();
+    const bool use_alpha = alpha_varies(image);
+
+    if (use_threshold) {
+        // Dark shapes on light paper; with alpha, only opaque pixels count.
+        for (size_t i = 0; i < n; ++i) {
+            const uint16_t* p = samples + i * channels;
+            bool opaque = !use_alpha || p[channels - 1] > kMaxSample / 2;
+            out.values[i] = (opaque && luminance(p, colour) < options.threshold) ? 1.0f : 0.0f;
+        }
+    } else if (use_alpha) {
+        for (size_t i = 0; i < n; ++i)
+            out.values[i] = float(samples[i * channels + channels - 1] / kMaxSample);
+    } else {
+        // Distance to the border colour, scaled so that the farthest pixel is 1.
+        const uint64_t key = border_colour(image, colour);
+        double border[3] = {0.0, 0.0, 0.0};
+        if (colour == 1) {
+            border[0] = double(key);
+        } else {
+            border[0] = double(key >> 32);
+            border[1] = double((key >> 16) & 0xFFFF);
+            border[2] = double(key & 0xFFFF);
+        }
+        auto distance2 = [&](size_t i) {
+            const uint16_t* p = samples + i * channels;
+            double sum = 0.0;
+            for (int c = 0; c < colour; ++c) {
+                double d = p[c] - border[c];
+                sum += d * d;
+            }
+            return sum;
+        };
+        // Two passes (largest distance first) rather than a buffer of distances.
+        double max_distance2 = 0.0;
+        for (size_t i = 0; i < n; ++i) max_distance2 = std::max(max_distance2, distance2(i));
+        if (max_distance2 > 0.0) {
+            const double inv_max = 1.0 / std::sqrt(max_distance2);
+            for (size_t i = 0; i < n; ++i)
+                out.values[i] = float(std::min(1.0, std::sqrt(distance2(i)) * inv_max));
+        }
+    }
+
+    if (options.invert)
+        for (float& v : out.values) v = 1.0f - v;
+    return out;
+}
+
+Mask threshold_weight(const FloatRaster& weight) {
+    if (weight.width < 0 || weight.height < 0 ||
+        weight.values.size() != size_t(weight.width) * weight.height)
+        throw std::invalid_argument("threshold_weight: inconsistent raster");
+    Mask mask(weight.width, weight.height);
+    for (size_t i = 0; i < weight.values.size(); ++i) mask.data[i] = weight.values[i] > 0.5f;
+    return mask;
+}
+
+}  // namespace satinflow

@@ -1,0 +1,155 @@
+// The command-line program end to end: outputs, the JSON summary, exit codes
+// and one-line errors for bad input, also under the sanitizers.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <cstdio>
+#include <unistd.h>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+    int code = -1;
+    std::string out, err;
+};
+
+fs::path temp_dir(std::string name) {
+    for (auto& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '-';
+    fs::path d = fs::temp_directory_path() / ("satinflow-cli-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+CliRun run_cli(const std::string& args, const fs::path& dir) {
+    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+    std::string cmd = std::string(SATINFLOW_CLI) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    int status = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+void write_bytes(const fs::path& p, const std::string& bytes) {
+    std::ofstream f(p, std::ios::binary);
+    f << bytes;
+}
+
+// A one-line message on stderr, exit code 2, no output file.
+void expect_bad_input(const std::string& name, const fs::path& input, const std::string& extra = "") {
+    fs::path dir = temp_dir(name);
+    fs::path out = dir / "out";
+    CliRun r = run_cli("skeleton " + input.string() + " -o " + out.string() + " " + extra, dir);
+    EXPECT_EQ(r.code, 2) << name << ": " << r.err;
+    ASSERT_FALSE(r.err.empty()) << name;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << name << ": not one line: " << r.err;
+    EXPECT_EQ(r.err.rfind("satinflow: ", 0), 0u) << name << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out / (input.stem().string() + ".skeleton.json"))) << name;
+    fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST(Cli, SkeletonOfSampleWritesOutputsAndJsonSummary) {
+    fs::path dir = temp_dir("sample");
+    fs::path sample = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    CliRun r = run_cli("skeleton " + sample.string() + " -o " + (dir / "out").string() + " --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto summary = nlohmann::json::parse(r.out);
+    ASSERT_EQ(summary["shapes"].size(), 1u);
+    auto& s = summary["shapes"][0];
+    for (const char* key : {"holes", "skeleton_pixels", "end_points", "branch_points", "components",
+                            "cycles", "reconstruction_error"})
+        EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_EQ(s["holes"], 2);
+    EXPECT_EQ(s["cycles"], 2);
+    EXPECT_EQ(s["components"], 1);
+    EXPECT_TRUE(fs::exists(dir / "out" / "B.skeleton.svg"));
+    auto data = nlohmann::json::parse(slurp(dir / "out" / "B.skeleton.json"));
+    EXPECT_EQ(data["format"], "satinflow-skeleton");
+    // Determinism: a second run, on other thread counts, gives the same bytes.
+    std::string first = slurp(dir / "out" / "B.skeleton.json"), first_svg = slurp(dir / "out" / "B.skeleton.svg");
+    CliRun r2 = run_cli("skeleton " + sample.string() + " -o " + (dir / "out2").string() + " --threads 1", dir);
+    ASSERT_EQ(r2.code, 0) << r2.err;
+    EXPECT_EQ(first, slurp(dir / "out2" / "B.skeleton.json"));
+    EXPECT_EQ(first_svg, slurp(dir / "out2" / "B.skeleton.svg"));
+    fs::remove_all(dir);
+}
+
+TEST(Cli, BadInputGetsOneLineAndExitCode2) {
+    fs::path dir = temp_dir("bad");
+    write_bytes(dir / "text.png", "this is not an image\n");
+    expect_bad_input("not an image", dir / "text.png");
+    std::string png = slurp(fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png");
+    write_bytes(dir / "truncated.png", png.substr(0, png.size() / 2));
+    expect_bad_input("truncated png", dir / "truncated.png");
+    write_bytes(dir / "empty.png", "");
+    expect_bad_input("empty file", dir / "empty.png");
+    expect_bad_input("missing file", dir / "does-not-exist.png");
+    write_bytes(dir / "zero.pgm", "P5\n0 0\n255\n");
+    expect_bad_input("zero size", dir / "zero.pgm");
+    write_bytes(dir / "huge.pgm", "P5\n100000 100000\n255\n");
+    expect_bad_input("over the pixel limit", dir / "huge.pgm");
+    write_bytes(dir / "small.pgm", "P5\n8 8\n255\n" + std::string(64, '\0'));
+    expect_bad_input("over a configured pixel limit", dir / "small.pgm", "--max-pixels 10");
+    // An empty image: one colour everywhere, no shape.
+    write_bytes(dir / "blank.pgm", "P5\n16 16\n255\n" + std::string(256, '\xff'));
+    expect_bad_input("empty image", dir / "blank.pgm");
+    // Bad options.
+    expect_bad_input("bad option value", fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png", "--T -3");
+    fs::remove_all(dir);
+}
+
+TEST(Cli, SinglePixelAndAllShapeImages) {
+    fs::path dir = temp_dir("tiny");
+    // One white pixel on black: a shape whose skeleton vanishes, reported.
+    std::string px(25, '\0');
+    px[12] = '\xff';
+    write_bytes(dir / "one.pgm", "P5\n5 5\n255\n" + px);
+    CliRun r = run_cli("skeleton " + (dir / "one.pgm").string() + " -o " + (dir / "o1").string() + " --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["shapes"].size(), 1u);
+    EXPECT_EQ(j["shapes"][0]["skeleton_vanished"], true);
+    // The whole image is the shape: a uniform dark image read with --threshold.
+    write_bytes(dir / "dark.pgm", "P5\n6 4\n255\n" + std::string(24, '\x10'));
+    r = run_cli("skeleton " + (dir / "dark.pgm").string() + " -o " + (dir / "o2").string() + " --threshold 0.5 --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["shapes"].size(), 1u);
+    EXPECT_EQ(j["shapes"][0]["area"], 24);
+    EXPECT_EQ(j["shapes"][0]["components"], 1);
+    fs::remove_all(dir);
+}
+
+TEST(Cli, UnwritableOutputIsExitCode3) {
+    fs::path dir = temp_dir("unwritable");
+    write_bytes(dir / "file", "x");
+    fs::path sample = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    CliRun r = run_cli("skeleton " + sample.string() + " -o " + (dir / "file" / "sub").string(), dir);
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    fs::remove_all(dir);
+}
