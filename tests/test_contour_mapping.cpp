@@ -1,0 +1,232 @@
+// Contours, boundary curves, pruning, vectorization, the boundary-skeleton
+// mapping and point queries, each against a property or a brute force.
+#include <gtest/gtest.h>
+
+#include "contour/fit.hpp"
+#include "contour/trace.hpp"
+#include "geometry/bezier_nearest.hpp"
+#include "raster/components.hpp"
+#include "raster/foreground.hpp"
+#include "raster/image_io.hpp"
+#include "satinflow/pipeline.hpp"
+#include "satinflow/query.hpp"
+#include "skeleton/feature_transform.hpp"
+#include "skeleton/pruning.hpp"
+#include "skeleton/skeleton_graph.hpp"
+#include "test_support.hpp"
+
+using namespace satinflow;
+using namespace satinflow::test;
+
+namespace {
+
+const ShapeSkeleton& largest(const SkeletonResult& r) {
+    size_t best = 0;
+    for (size_t i = 1; i < r.shapes.size(); ++i)
+        if (r.shapes[i].area > r.shapes[best].area) best = i;
+    return r.shapes[best];
+}
+
+SkeletonResult skeleton_file(const std::string& rel, double T = 2.0, bool linear = false) {
+    PipelineOptions o;
+    o.threads = 1;
+    o.skeleton.T = T;
+    o.skeleton.linear = linear;
+    return skeletonize_file((shared_data() / rel).string(), o);
+}
+
+std::vector<ShapeCrop> crops_of(const std::string& rel) {
+    Image img = load_image((shared_data() / rel).string(), {});
+    return split_shapes(threshold_weight(foreground_weight(img, {})), 2);
+}
+
+}  // namespace
+
+TEST(Contour, TracedPixelsAreTheBackgroundNextToTheShape) {
+    for (const char* rel : {"asolis/B.png", "mpeg7/horse-1.png", "mpeg7/key-1.png"}) {
+        for (auto& crop : crops_of(rel)) {
+            const Mask& m = crop.mask;
+            auto contours = trace_contours(m);
+            ASSERT_EQ(int(contours.size()) - 1, count_holes4(m)) << rel;
+            Mask seen(m.width, m.height);
+            for (auto& c : contours) {
+                ASSERT_FALSE(c.pixels.empty());
+                for (size_t i = 0; i < c.pixels.size(); ++i) {
+                    Pixel p = c.pixels[i], q = c.pixels[(i + 1) % c.pixels.size()];
+                    EXPECT_EQ(m.get(p.x, p.y), 0) << rel;
+                    EXPECT_EQ(std::abs(p.x - q.x) + std::abs(p.y - q.y), 1) << rel << ": not 4-connected";
+                    seen.at(p.x, p.y) = 1;
+                }
+            }
+            // Every background pixel that touches the shape, even at a corner, is traced.
+            for (int y = 0; y < m.height; ++y)
+                for (int x = 0; x < m.width; ++x) {
+                    if (m.at(x, y)) continue;
+                    bool touches = false;
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) touches = touches || m.get(x + dx, y + dy);
+                    EXPECT_EQ(bool(seen.at(x, y)), touches) << rel << " at " << x << "," << y;
+                }
+        }
+    }
+}
+
+TEST(Contour, EveryPixelWithinTOfItsCurve) {
+    for (double T : {1.0, 2.0, 5.0}) {
+        for (bool linear : {false, true}) {
+            auto r = skeleton_file("mpeg7/butterfly-1.png", T, linear);
+            for (auto& s : r.shapes) {
+                for (size_t k = 0; k < s.boundary_curves.size(); ++k) EXPECT_EQ(s.boundary_curves[k].id, int(k));
+                for (auto& c : s.contours) {
+                    for (auto& bp : c.pixels) {
+                        ASSERT_GE(bp.curve, 0);
+                        const Bezier& b = s.boundary_curves[bp.curve].bezier;
+                        auto np = nearest_point(b, bp.pos.vec());
+                        // Pieces of up to 4 pixels are never split, so allow
+                        // one pixel for them.
+                        EXPECT_LE(std::sqrt(np.distance2), std::max(T, 1.5) + 1e-9) << "T " << T;
+                        EXPECT_GE(bp.t, 0.0);
+                        EXPECT_LE(bp.t, 1.0);
+                        EXPECT_NEAR(distance(b.eval(bp.t), bp.pos.vec()), std::sqrt(np.distance2), 1e-6);
+                    }
+                }
+                if (linear)
+                    for (auto& bc : s.boundary_curves) {
+                        Vec2 d = bc.bezier.p[3] - bc.bezier.p[0];
+                        EXPECT_NEAR(cross(d, bc.bezier.p[1] - bc.bezier.p[0]), 0.0, 1e-6);
+                        EXPECT_NEAR(cross(d, bc.bezier.p[2] - bc.bezier.p[0]), 0.0, 1e-6);
+                    }
+            }
+        }
+    }
+}
+
+TEST(Contour, LargerThresholdGivesFewerCurves) {
+    auto fine = skeleton_file("mpeg7/deer-1.png", 1.0), coarse = skeleton_file("mpeg7/deer-1.png", 6.0);
+    EXPECT_GT(largest(fine).boundary_curves.size(), largest(coarse).boundary_curves.size());
+}
+
+TEST(Pruning, IsIdempotentAndOnlyRemovesPixels) {
+    auto r = skeleton_file("mpeg7/horse-1.png");
+    const auto& s = largest(r);
+    Mask skel(s.mask.width, s.mask.height);
+    for (auto& p : s.skeleton_pixels) skel.data[s.local_index(p)] = 1;
+    std::vector<int32_t> d2;
+    feature_transform(s.mask, &d2);
+    Mask again = skel;
+    auto st = prune_branches(again, d2, 1.2);
+    EXPECT_EQ(st.branches_removed, 0);
+    EXPECT_EQ(again.data, skel.data);
+    // Every pruned-skeleton pixel is in the shape.
+    for (auto& p : s.skeleton_pixels) EXPECT_EQ(s.mask.data[s.local_index(p)], 1);
+    // A stronger scale removes more (or equal) branches, never disconnects.
+    PipelineOptions o;
+    o.threads = 1;
+    o.skeleton.s = 3.0;
+    auto strong = skeletonize_file((shared_data() / "mpeg7/horse-1.png").string(), o);
+    EXPECT_LE(largest(strong).end_points, s.end_points);
+    EXPECT_EQ(largest(strong).components, 1);
+}
+
+TEST(Vectorization, CurvesFollowTheirChains) {
+    for (const char* rel : {"asolis/B.png", "mpeg7/camel-1.png", "mpeg7/octopus-1.png"}) {
+        auto r = skeleton_file(rel);
+        for (auto& s : r.shapes) {
+            std::vector<int> covered(s.chains.size(), 0);
+            for (auto& c : s.curves) {
+                const auto& chain = s.chains[c.chain];
+                ASSERT_EQ(c.t.size(), c.radius.size());
+                covered[c.chain] += int(c.t.size()) - 1;
+                for (size_t i = 0; i < c.t.size(); ++i) {
+                    Pixel p = chain.pixels[(c.first + i) % chain.pixels.size()];
+                    double d = distance(c.bezier.eval(c.t[i]), p.vec());
+                    // Eq. 3.6 as implemented: within min(T, radius) <= T = 2;
+                    // pieces too short to split stay within the same bound.
+                    EXPECT_LE(d, 2.0 + 1e-9) << rel;
+                    EXPECT_GE(c.radius[i], 1.0);
+                }
+            }
+            // Curves cover every chain from end to end.
+            for (auto& ch : s.chains) {
+                int expect = int(ch.pixels.size()) - (ch.loop() ? 0 : 1);
+                if (ch.pixels.size() >= 2) EXPECT_EQ(covered[ch.id], expect) << rel << " chain " << ch.id;
+            }
+        }
+    }
+}
+
+TEST(Mapping, FeaturePointsLieOnTheirSidesAndCurves) {
+    auto r = skeleton_file("asolis/B.png");
+    const auto& s = largest(r);
+    ASSERT_EQ(s.mapping.size(), s.curves.size());
+    size_t samples = 0, both = 0, sides = 0;
+    for (auto& c : s.curves) {
+        for (size_t i = 0; i < s.mapping[c.id].size(); ++i) {
+            const MappingSample& ms = s.mapping[c.id][i];
+            ++samples;
+            Vec2 at = c.bezier.eval(ms.t), tan = c.bezier.derivative(ms.t);
+            int present = 0;
+            for (auto* fp : {&ms.left, &ms.right}) {
+                if (!*fp) continue;
+                ++present;
+                const FeaturePoint& f = **fp;
+                double side = cross(tan, f.pos - at);
+                if (fp == &ms.left) EXPECT_LT(side, 0);
+                else EXPECT_GT(side, 0);
+                ASSERT_GE(f.curve, 0);
+                ASSERT_LT(f.curve, int(s.boundary_curves.size()));
+                EXPECT_GE(f.q, 0.0);
+                EXPECT_LE(f.q, 1.0);
+                // The feature point is a boundary pixel near its curve at q.
+                EXPECT_LE(distance(s.boundary_curves[f.curve].bezier.eval(f.q), f.pos), 2.0 + 1e-6);
+                EXPECT_EQ(s.mask.data[s.local_index({int(f.pos.x), int(f.pos.y)})], 0);
+                // It is the feature point of the pixel or of a neighbour n:
+                // r(p) <= |f - p| <= r(n) + |n - p| <= r(p) + 2 sqrt(2).
+                double d = distance(f.pos, ms.pixel.vec());
+                EXPECT_GE(d, c.radius[i] - 1e-9);
+                EXPECT_LE(d, c.radius[i] + 2 * std::sqrt(2.0) + 1e-9);
+            }
+            sides += present;
+            both += present == 2;
+        }
+    }
+    EXPECT_GT(double(both) / double(samples), 0.9);
+    // The per-boundary-curve view holds the same samples.
+    size_t from_boundary = 0;
+    for (auto& list : s.boundary_mapping)
+        for (auto& bm : list) {
+            from_boundary += bm.samples;
+            EXPECT_LE(bm.t_min, bm.t_max);
+            EXPECT_LE(bm.q_min, bm.q_max);
+        }
+    EXPECT_EQ(from_boundary, sides);
+}
+
+TEST(Query, AgreesWithBruteForce) {
+    auto r = skeleton_file("mpeg7/bat-1.png");
+    const auto& s = largest(r);
+    ShapeQuery q(s);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(s.origin.x - 10, s.origin.x + s.mask.width + 10),
+        uy(s.origin.y - 10, s.origin.y + s.mask.height + 10);
+    for (int k = 0; k < 500; ++k) {
+        Vec2 p{ux(rng), uy(rng)};
+        double best = 1e300;
+        for (auto& bc : s.boundary_curves) best = std::min(best, nearest_point(bc.bezier, p).distance2);
+        auto b = q.nearest_boundary(p);
+        EXPECT_NEAR(b.distance, std::sqrt(best), 1e-9);
+        best = 1e300;
+        for (auto& sc : s.curves) best = std::min(best, nearest_point(sc.bezier, p).distance2);
+        EXPECT_NEAR(q.nearest_skeleton(p).distance, std::sqrt(best), 1e-9);
+        // Chain pixels: exact at integer points.
+        Vec2 pi{std::round(p.x), std::round(p.y)};
+        best = 1e300;
+        for (auto& sp : s.skeleton_pixels) best = std::min(best, norm2(sp.vec() - pi));
+        auto cp = q.nearest_chain_pixel(pi);
+        EXPECT_NEAR(cp.distance, std::sqrt(best), 1e-9);
+        EXPECT_GE(cp.chain, 0);
+    }
+    auto at = q.at(s.curves[0].bezier.eval(0.5));
+    EXPECT_LT(at.skeleton.distance, 1e-6);
+    EXPECT_TRUE(at.left || at.right);
+}
