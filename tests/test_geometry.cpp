@@ -307,11 +307,23 @@ void check_nearest(const Bezier& c, Vec2 q, const char* kind, int trial, int sam
     EXPECT_LE(std::sqrt(np.distance2), std::sqrt(ref) + tol);
     EXPECT_GE(std::sqrt(np.distance2), std::sqrt(ref) - tol);
 
-    // The point found is one of the (near-)best minima.
+    // The parameter found is that of a best minimum, unless several minima
+    // are equally near or the minimum is flat: then every parameter between
+    // it and the sampled one must be (near-)optimal too.
     bool matched = false;
+    const double band = std::sqrt(ref) + tol;
     for (const LocalMin& m : minima) {
-        if (std::sqrt(m.d2) > std::sqrt(ref) + 1e-7 * scale) continue;
-        matched = matched || norm(m.point - np.point) < 1e-6 * scale;
+        if (matched || std::sqrt(m.d2) > band) continue;
+        if (std::fabs(m.t - np.t) < 1e-7) {
+            matched = true;
+            continue;
+        }
+        bool flat = true;
+        for (int k = 1; k < 100 && flat; ++k) {
+            const double t = m.t + (np.t - m.t) * (k / 100.0);
+            flat = norm(c.eval(t) - q) <= band;
+        }
+        matched = flat;
     }
     EXPECT_TRUE(matched) << "t " << np.t << " point " << np.point.x << "," << np.point.y;
 }

@@ -243,6 +243,32 @@ TEST(Skeleton, TopologyOnSyntheticShapes) {
     expect_topology(r, "nested");
 }
 
+TEST(Skeleton, ShapesTouchingTheImageBorder) {
+    // A bar along the left and top edges of a black image, unpadded.
+    Image img;
+    img.width = 40;
+    img.height = 30;
+    img.channels = 1;
+    img.samples.assign(size_t(40) * 30, 0);
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 40; ++x)
+            if (x < 8 || (y < 6 && x < 30)) img.samples[size_t(y) * 40 + x] = 65535;
+    auto r = skeletonize_image(img, default_options());
+    ASSERT_EQ(r.shapes.size(), 1u);
+    EXPECT_LT(r.shapes[0].origin.x, 0);
+    EXPECT_LT(r.shapes[0].origin.y, 0);
+    EXPECT_EQ(r.shapes[0].components, 1);
+    EXPECT_EQ(r.shapes[0].cycles, 0);
+    // The two bar ends, and maybe the spur into the outer corner (square
+    // ends are pruned in segmentation, not here).
+    EXPECT_GE(r.shapes[0].end_points, 2);
+    EXPECT_LE(r.shapes[0].end_points, 3);
+    for (auto& p : r.shapes[0].skeleton_pixels) {
+        EXPECT_GE(p.x, 0);
+        EXPECT_GE(p.y, 0);
+    }
+}
+
 TEST(Skeleton, TopologyOnLetters) {
     for (const char* file : {"LiberationSans-Regular.ttf", "LiberationSerif-Regular.ttf", "LiberationSerif-Bold.ttf"}) {
         std::string font = liberation_font(file);
