@@ -22,6 +22,19 @@ whether each performance target is met.
 """
 
 import os
+import sys
+
+# Both sides run with the same allocator setting: glibc backs large
+# allocations with transparent huge pages (glibc.malloc.hugetlb=1), as the
+# satinflow program does for itself. On virtual machines where the first touch
+# of a 4 KiB page is slow this changes every figure, for the peers as much as
+# for satinflow. The tunable is read at start-up, so the script starts itself
+# again with it; --no-hugepages keeps the default allocator on both sides.
+if "--no-hugepages" in sys.argv:
+    os.environ["SATINFLOW_NO_HUGEPAGES"] = "1"
+elif "GLIBC_TUNABLES" not in os.environ:
+    os.environ["GLIBC_TUNABLES"] = "glibc.malloc.hugetlb=1"
+    os.execv(sys.executable, [sys.executable] + sys.argv)
 
 # One thread everywhere, before NumPy, SciPy or OpenCV are imported.
 # (OPENBLAS_CORETYPE, if the environment sets it, is left alone.)
@@ -242,6 +255,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=None, help="repeats per measurement (default 5, 3 with --quick)")
     ap.add_argument("--quick", action="store_true", help="only B and the 512^2 and 1024^2 synthetic shapes")
     ap.add_argument("--out", help="also write the Markdown report to this file")
+    ap.add_argument("--no-hugepages", action="store_true", help="default allocator on both sides (see the top of this file)")
     args = ap.parse_args()
     repeat = args.repeat if args.repeat else (3 if args.quick else 5)
     if repeat < 1:
@@ -294,6 +308,7 @@ def main():
         f"load average {load0[0]:.2f} at start, {load1[0]:.2f} at end",
         f"- NumPy {np.__version__}, SciPy {scipy.__version__}, scikit-image {skimage.__version__}, "
         f"OpenCV {cv2.__version__}; one thread everywhere",
+        f"- allocator, both sides: GLIBC_TUNABLES={os.environ.get('GLIBC_TUNABLES', '(default)')}",
         f"- repeats: {repeat} (peers: at most 3 above {BIG} pixels); medians",
         "- our FT = feature_transform with squared distances (StageTimes.feature_transform_ms, summed "
         "over the shape crops); our skeleton = the whole single-threaded skeletonize_image "

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -46,7 +48,24 @@ void print_summary(const SkeletonResult& r) {
 
 }  // namespace
 
+// The skeleton works on a few full-size buffers per shape, and on this kind
+// of virtual machine the first touch of every 4 KiB page costs more than the
+// work done on it. glibc backs its allocations with transparent huge pages
+// when the tunable glibc.malloc.hugetlb=1 is set, which it reads only at
+// start-up: so the program starts itself once more with it, unless the user
+// set GLIBC_TUNABLES or SATINFLOW_NO_HUGEPAGES. If the new start fails, it
+// simply goes on.
+void use_huge_pages(char** argv) {
+    if (std::getenv("GLIBC_TUNABLES") || std::getenv("SATINFLOW_NO_HUGEPAGES")) return;
+    if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+    ::execv("/proc/self/exe", argv);
+    ::unsetenv("GLIBC_TUNABLES");
+}
+
 int main(int argc, char** argv) {
+#if !defined(__SANITIZE_ADDRESS__)
+    use_huge_pages(argv);
+#endif
     CLI::App app{"satinflow: automatic satin-stitch embroidery digitizing"};
     app.set_version_flag("--version", std::string(SATINFLOW_VERSION));
     app.require_subcommand(1);

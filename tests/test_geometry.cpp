@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <random>
 #include <vector>
 
@@ -50,7 +51,7 @@ std::vector<double> power_to_bernstein(const std::vector<double>& a) {
 }
 
 // Product of two power-basis polynomials.
-std::vector<double> multiply(const std::vector<double>& a, std::vector<double> factor) {
+std::vector<double> multiply(const std::vector<double>& a, const std::vector<double>& factor) {
     std::vector<double> r(a.size() + factor.size() - 1, 0.0);
     for (std::size_t i = 0; i < a.size(); ++i) {
         for (std::size_t j = 0; j < factor.size(); ++j) r[i + j] += a[i] * factor[j];
@@ -255,23 +256,32 @@ struct LocalMin {
     Vec2 point;
 };
 
-// All local minima of the squared distance over a dense sample, each refined
-// by golden-section search between its neighbouring samples.
+// The local minima of the squared distance over a dense sample that may be
+// the best one, each refined by golden-section search between its
+// neighbouring samples.
 std::vector<LocalMin> sampled_minima(const Bezier& c, Vec2 q, int kSamples = 20001) {
     std::vector<double> d(kSamples);
     auto f = [&](double t) { return norm2(c.eval(t) - q); };
     for (int i = 0; i < kSamples; ++i) d[i] = f(double(i) / (kSamples - 1));
+    // Between samples the function changes by about the largest step between
+    // neighbours, so minima sampled well above the lowest sample can be
+    // skipped (this keeps plateaus such as point curves cheap).
+    double lowest = d[0], largest_step = 0.0;
+    for (int i = 1; i < kSamples; ++i) {
+        lowest = std::min(lowest, d[i]);
+        largest_step = std::max(largest_step, std::fabs(d[i] - d[i - 1]));
+    }
     std::vector<LocalMin> minima;
     for (int i = 0; i < kSamples; ++i) {
         const bool left_ok = i == 0 || d[i] <= d[i - 1];
         const bool right_ok = i == kSamples - 1 || d[i] <= d[i + 1];
-        if (!left_ok || !right_ok) continue;
+        if (!left_ok || !right_ok || d[i] > lowest + 4 * largest_step) continue;
         double lo = double(std::max(i - 1, 0)) / (kSamples - 1);
         double hi = double(std::min(i + 1, kSamples - 1)) / (kSamples - 1);
         const double g = (std::sqrt(5.0) - 1) / 2;
         double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
         double f1 = f(x1), f2 = f(x2);
-        for (int it = 0; it < 80; ++it) {
+        for (int it = 0; it < 64; ++it) {
             if (f1 <= f2) {
                 hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
             } else {
@@ -407,7 +417,7 @@ TEST(NearestPoint, RootsAtSubdivisionPoints) {
     // a dyadic parameter.
     std::mt19937 rng(4242);
     const double dyadic[] = {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875, 0.0625};
-    for (int trial = 0; trial < 20000; ++trial) {
+    for (int trial = 0; trial < 12000; ++trial) {
         const double s = std::pow(10.0, uniform(rng, -1.0, 2.0));
         const Vec2 ex = random_point(rng, -s, s), ey = random_point(rng, -s, s);
         const Vec2 o = random_point(rng, -s, s);

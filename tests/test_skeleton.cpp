@@ -115,6 +115,11 @@ void expect_topology(const SkeletonResult& r, const std::string& what) {
         EXPECT_EQ(s.components, 1) << what << " shape " << s.index;
         EXPECT_EQ(s.cycles, s.holes) << what << " shape " << s.index;
         EXPECT_EQ(s.holes, count_holes4(s.mask)) << what << " shape " << s.index;
+        // The graph's counts against a pixel labelling of the skeleton.
+        Mask skel(s.mask.width, s.mask.height);
+        for (auto& p : s.skeleton_pixels) skel.data[s.local_index(p)] = 1;
+        EXPECT_EQ(s.components, count_components8(skel)) << what << " shape " << s.index;
+        EXPECT_EQ(s.cycles, count_holes4(skel)) << what << " shape " << s.index;
     }
 }
 

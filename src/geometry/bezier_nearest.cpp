@@ -2,9 +2,9 @@
 // (C(t) - q) . C'(t) = 0 is a quintic in Bernstein form; its roots in [0, 1]
 // are isolated by de Casteljau subdivision (Descartes' rule of signs on the
 // coefficients: no sign change means no root, one sign change means exactly
-// one), and each isolated root is polished by safeguarded Newton steps on the
-// original polynomial. The quintic path allocates nothing: its buffers are
-// fixed-size arrays on the stack.
+// one), and each isolated root is polished by safeguarded Newton steps on its
+// piece's polynomial. The quintic path allocates nothing: its buffers are
+// fixed-size arrays on the stack, and candidates are compared as they come.
 #include "geometry/bezier_nearest.hpp"
 
 #include <array>
@@ -29,18 +29,8 @@ constexpr std::size_t scratch_size(int n) {
     return std::size_t(kMaxDepth + 2) * 2 * std::size_t(n + 1);
 }
 
-// Fixed-capacity ascending root list that drops near-duplicates of its last
-// entry (the solver emits roots in ascending order).
-struct FixedRoots {
-    static constexpr int kCapacity = 32;
-    std::array<double, kCapacity> t;
-    int count = 0;
-    void push(double x) {
-        if (count > 0 && x - t[count - 1] < kDedupe) return;
-        if (count < kCapacity) t[count++] = x;
-    }
-};
-
+// Ascending root list that drops near-duplicates of its last entry (the
+// solver emits roots in ascending order).
 struct VectorRoots {
     std::vector<double> t;
     void push(double x) {
@@ -111,16 +101,16 @@ private:
 
         if (lo > 0) sink_.push(a);
         bool noisy = false, root_at_b = hi < n;
-        if (lo == 0 && std::fabs(c[0]) <= noise_) {
+        if (std::fabs(c[lo]) <= noise_) {
             noisy = true;
-            if (first_change == 0) {  // the sign change sits on the end itself
+            if (first_change == lo) {  // the sign change sits on the end itself
                 sink_.push(a);
                 --changes;
             }
         }
-        if (hi == n && std::fabs(c[n]) <= noise_) {
+        if (hi > lo && std::fabs(c[hi]) <= noise_) {
             noisy = true;
-            if (changes > 0 && last_change == n) {
+            if (changes > 0 && last_change == hi) {
                 root_at_b = true;
                 --changes;
             }
@@ -275,22 +265,21 @@ NearestPoint nearest_point(const Bezier& c, Vec2 q) {
     }
     for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
 
-    FixedRoots roots;
-    RootSolver<5, FixedRoots>(coef.data(), 5, nullptr, roots).run();
-
-    // Candidates in ascending t, strict comparison: ties keep the smaller t.
-    NearestPoint best;
-    best.t = 0.0;
-    best.point = c.p[0];
-    best.distance2 = norm2(c.p[0] - q);
-    auto consider = [&](double t) {
-        const Vec2 p = c.eval(t);
-        const double d2 = norm2(p - q);
-        if (d2 < best.distance2) best = NearestPoint{t, p, d2};
-    };
-    for (int i = 0; i < roots.count; ++i) consider(roots.t[i]);
-    consider(1.0);
-    return best;
+    // The best of t = 0, the roots (visited in ascending order) and t = 1;
+    // strict comparison, so ties keep the smaller t.
+    struct Best {
+        const Bezier& curve;
+        Vec2 q;
+        NearestPoint result;
+        void push(double t) {
+            const Vec2 p = curve.eval(t);
+            const double d2 = norm2(p - q);
+            if (d2 < result.distance2) result = NearestPoint{t, p, d2};
+        }
+    } best{c, q, NearestPoint{0.0, c.p[0], norm2(c.p[0] - q)}};
+    RootSolver<5, Best>(coef.data(), 5, nullptr, best).run();
+    best.push(1.0);
+    return best.result;
 }
 
 }  // namespace satinflow

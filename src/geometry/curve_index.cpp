@@ -44,7 +44,7 @@ CurveIndex::CurveIndex(std::vector<Bezier> curves) : curves_(std::move(curves)) 
     order_.resize(curves_.size());
     std::iota(order_.begin(), order_.end(), 0);
     if (n > 0) {
-        nodes_.reserve(2 * std::size_t(n / kLeafSize + 1));
+        nodes_.reserve(std::size_t(n));  // splits leave >= 2 curves a leaf: < n nodes
         build(0, n);
     }
 }

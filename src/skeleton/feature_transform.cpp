@@ -10,21 +10,27 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
     if (w == 0 || h == 0) return {};
 
     // Stage 1, per column: the row of the nearest background pixel in the same
-    // column (scan down, then up), or -1 when the column has none. Stage 2
-    // overwrites it row by row with the answer.
-    std::vector<int32_t> row(size_t(w) * h, -1);
-    for (int x = 0; x < w; ++x) {
-        int last = -1;
-        for (int y = 0; y < h; ++y) {
-            if (!mask.data[size_t(y) * w + x]) last = y;
-            row[size_t(y) * w + x] = last;
+    // column, or -1 when the column has none. Two sweeps over the rows (down,
+    // then up) with one running value per column keep memory access in row
+    // order. Stage 2 overwrites the array row by row with the answer.
+    std::vector<int32_t> row(size_t(w) * h);
+    std::vector<int32_t> last(w, -1);
+    for (int y = 0; y < h; ++y) {
+        const uint8_t* m = mask.data.data() + size_t(y) * w;
+        int32_t* out = row.data() + size_t(y) * w;
+        for (int x = 0; x < w; ++x) {
+            if (!m[x]) last[x] = y;
+            out[x] = last[x];
         }
-        last = -1;
-        for (int y = h - 1; y >= 0; --y) {
-            size_t i = size_t(y) * w + x;
-            if (!mask.data[i]) last = y;
-            int up = row[i];
-            if (last >= 0 && (up < 0 || last - y < y - up)) row[i] = last;
+    }
+    std::fill(last.begin(), last.end(), -1);
+    for (int y = h - 1; y >= 0; --y) {
+        const uint8_t* m = mask.data.data() + size_t(y) * w;
+        int32_t* out = row.data() + size_t(y) * w;
+        for (int x = 0; x < w; ++x) {
+            if (!m[x]) last[x] = y;
+            const int32_t below = last[x], above = out[x];
+            if (below >= 0 && (above < 0 || below - y < y - above)) out[x] = below;
         }
     }
 

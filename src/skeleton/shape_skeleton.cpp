@@ -4,7 +4,6 @@
 
 #include "contour/fit.hpp"
 #include "contour/trace.hpp"
-#include "raster/components.hpp"
 #include "satinflow/skeleton.hpp"
 #include "skeleton/feature_transform.hpp"
 #include "skeleton/mapping.hpp"
@@ -44,6 +43,31 @@ private:
 };
 
 Pixel shift(Pixel p, Pixel o) { return {p.x + o.x, p.y + o.y}; }
+
+// Components and independent cycles of the skeleton from its graph: nodes
+// joined by chains (union-find), each pure loop one component with one cycle;
+// cycles = chains - nodes + components (Euler). Costs nothing per pixel.
+void count_graph_topology(ShapeSkeleton& s) {
+    std::vector<int> parent(s.nodes.size());
+    for (size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
+    auto find = [&](int a) {
+        while (parent[a] != a) a = parent[a] = parent[parent[a]];
+        return a;
+    };
+    int edges = 0, loops = 0;
+    for (auto& c : s.chains) {
+        if (c.loop()) {
+            ++loops;
+            continue;
+        }
+        ++edges;
+        parent[find(c.from)] = find(c.to);
+    }
+    int roots = 0;
+    for (size_t i = 0; i < parent.size(); ++i) roots += find(int(i)) == int(i);
+    s.components = roots + loops;
+    s.cycles = edges - int(s.nodes.size()) + roots + loops;
+}
 
 }  // namespace
 
@@ -125,8 +149,7 @@ ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOp
         if (n.kind == NodeKind::end) ++s.end_points;
         else ++s.branch_points;
     }
-    s.components = count_components8(skel);
-    s.cycles = count_holes4(skel);
+    count_graph_topology(s);
     s.skeleton_vanished = s.chains.empty();
     s.reconstruction_error = reconstruction_error(crop, skel, d2);
     s.times.pruning_ms = clock.lap();

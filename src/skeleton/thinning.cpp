@@ -108,42 +108,86 @@ Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int
     const int w = shape.width, h = shape.height;
     Mask k = shape;
     // Phase 1: removal of simple non-anchor pixels in order of increasing
-    // squared distance, with a bucket queue (one linked list per squared
-    // distance). A pixel whose neighbour is removed is queued again, at the
-    // current level at least, since it may have become simple. Only pixels
-    // next to the background start in the queue.
+    // squared distance, raster order within a distance (a counting sort, so
+    // memory is walked mostly forwards). A pixel that is not simple when its
+    // turn comes is deferred; when a neighbour of a deferred pixel is removed
+    // later, it is checked again at once.
     const size_t n = size_t(w) * h;
     int32_t max_d2 = 0;
+    size_t count = 0;
     for (size_t i = 0; i < n; ++i)
-        if (k.data[i]) max_d2 = std::max(max_d2, distance2[i]);
-    std::vector<int32_t> head(size_t(max_d2) + 1, -1), next(n, -1);
-    std::vector<uint8_t> queued(n, 0);
-    auto push = [&](int32_t i, int32_t level) {
-        queued[i] = 1;
-        next[i] = head[level];
-        head[level] = i;
-    };
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            int i = y * w + x;
-            if (k.data[i] && !anchors.data[i] && neighbourhood(k, x, y) != 0xff) push(i, distance2[i]);
+        if (k.data[i] && !anchors.data[i]) {
+            max_d2 = std::max(max_d2, distance2[i]);
+            ++count;
         }
-    for (int32_t level = 0; level <= max_d2; ++level) {
-        while (head[level] >= 0) {
-            const int32_t i = head[level];
-            head[level] = next[i];
-            queued[i] = 0;
-            const int x = i % w, y = i / w;
-            if (!kSimple[neighbourhood(k, x, y)]) continue;
-            k.data[i] = 0;
-            for (int d = 0; d < 8; ++d) {
-                int nx = x + kDx[d], ny = y + kDy[d];
-                if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                int j = ny * w + nx;
-                if (k.data[j] && !anchors.data[j] && !queued[j]) push(j, std::max(level, distance2[j]));
+    std::vector<int32_t> start(size_t(max_d2) + 2, 0), order(count);
+    for (size_t i = 0; i < n; ++i)
+        if (k.data[i] && !anchors.data[i]) ++start[size_t(distance2[i]) + 1];
+    for (size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (size_t i = 0; i < n; ++i)
+        if (k.data[i] && !anchors.data[i]) order[start[distance2[i]]++] = int32_t(i);
+    start = {};
+    // state: 1 = in the set, 2 = anchor, 4 = deferred
+    std::vector<uint8_t>& state = k.data;
+    for (size_t i = 0; i < n; ++i)
+        if (anchors.data[i] && state[i]) state[i] = 3;
+    const int off[8] = {1, 1 - w, -w, -1 - w, -1, w - 1, w, w + 1};
+    auto code_of = [&](int32_t i) {
+        const uint8_t* p = state.data() + i;
+        return uint8_t((p[off[0]] & 1) | (p[off[1]] & 1) << 1 | (p[off[2]] & 1) << 2 |
+                       (p[off[3]] & 1) << 3 | (p[off[4]] & 1) << 4 | (p[off[5]] & 1) << 5 |
+                       (p[off[6]] & 1) << 6 | (p[off[7]] & 1) << 7);
+    };
+    // Shape pixels on the raster's edge would need bounds checks: the crop's
+    // margin rules them out, but stay correct without it.
+    auto interior = [&](int32_t i) {
+        int x = i % w, y = i / w;
+        return x > 0 && y > 0 && x + 1 < w && y + 1 < h;
+    };
+    bool all_interior = true;
+    for (int32_t i : order) all_interior = all_interior && interior(i);
+    for (int x = 0; x < w && all_interior; ++x)
+        all_interior = !k.data[x] && !k.data[size_t(h - 1) * w + x];
+    for (int y = 0; y < h && all_interior; ++y)
+        all_interior = !k.data[size_t(y) * w] && !k.data[size_t(y) * w + w - 1];
+    auto code = [&](int32_t i) {
+        if (all_interior) return code_of(i);
+        uint8_t c = 0;
+        const int x = i % w, y = i / w;
+        for (int d = 0; d < 8; ++d) {
+            int nx = x + kDx[d], ny = y + kDy[d];
+            if (nx >= 0 && ny >= 0 && nx < w && ny < h && (state[size_t(ny) * w + nx] & 1)) c |= uint8_t(1u << d);
+        }
+        return c;
+    };
+    std::vector<int32_t> recheck;
+    auto remove = [&](int32_t i) {
+        state[i] = 0;
+        const int x = i % w, y = i / w;
+        for (int d = 0; d < 8; ++d) {
+            int nx = x + kDx[d], ny = y + kDy[d];
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            int32_t j = ny * w + nx;
+            if (state[j] & 4) {
+                state[j] &= uint8_t(~4);
+                recheck.push_back(j);
             }
         }
+    };
+    for (int32_t i : order) {
+        if (kSimple[code(i)]) {
+            remove(i);
+            while (!recheck.empty()) {
+                int32_t j = recheck.back();
+                recheck.pop_back();
+                if (kSimple[code(j)]) remove(j);
+                else state[j] |= 4;
+            }
+        } else {
+            state[i] |= 4;
+        }
     }
+    for (auto& v : state) v &= 1;
 
     thin_to_one_pixel(k);
     return k;
