@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <malloc.h>
 #include <unistd.h>
 #include <filesystem>
 #include <iostream>
@@ -62,9 +63,18 @@ void use_huge_pages(char** argv) {
     ::unsetenv("GLIBC_TUNABLES");
 }
 
+// Freed buffers stay in the heap for the next stage to reuse, instead of
+// going back to the kernel and being faulted in again.
+void keep_freed_memory() {
+    ::mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    ::mallopt(M_TOP_PAD, 16 << 20);
+}
+
 int main(int argc, char** argv) {
 #if !defined(__SANITIZE_ADDRESS__)
     use_huge_pages(argv);
+    keep_freed_memory();
 #endif
     CLI::App app{"satinflow: automatic satin-stitch embroidery digitizing"};
     app.set_version_flag("--version", std::string(SATINFLOW_VERSION));

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/bezier_fit.hpp"
 #include "geometry/bezier_nearest.hpp"
+#include "geometry/curve_fit.hpp"
 
 namespace satinflow {
 namespace {
@@ -17,85 +17,32 @@ struct Span {
     int b = 0;  // next knot (b > a; indices taken modulo n)
 };
 
-// One Newton step towards the nearest point: t - f(t) / f'(t) with
-// f = (C(t) - p) . C'(t), clamped to [0, 1].
-double newton_step(const Bezier& c, Vec2 p, double t) {
-    const Vec2 d = c.eval(t) - p, d1 = c.derivative(t), d2 = c.second_derivative(t);
-    const double f = dot(d, d1), df = dot(d1, d1) + dot(d, d2);
-    if (std::abs(df) < 1e-12) return t;
-    return std::clamp(t - f / df, 0.0, 1.0);
-}
-
+// Fits spans of the loop; the points of the current span are kept.
 class Fitter {
 public:
     Fitter(const std::vector<Vec2>& loop, const ContourFitOptions& o) : loop_(loop), o_(o) {}
 
-    // Gathers the pixels a..b (inclusive, cyclic).
-    void gather(Span s) {
+    // Gathers the pixels a..b (inclusive, cyclic) and fits them.
+    const FittedCurve& fit(Span s) {
         pts_.clear();
-        int n = int(loop_.size());
+        const int n = int(loop_.size());
         for (int i = s.a; i <= s.b; ++i) pts_.push_back(loop_[i % n]);
+        fit_ = fit_points(pts_, o_.linear, o_.T);
+        return fit_;
     }
-
-    // Fits the gathered points. Cubic pieces start from chord-length
-    // parameters, improved by Newton steps towards the nearest points while
-    // that lowers the error, which matters for strongly curved pieces.
-    Bezier fit() {
-        const size_t n = pts_.size();
-        t_.resize(n);
-        if (o_.linear || n < 3) {
-            Bezier c = Bezier::line(pts_.front(), pts_.back());
-            for (size_t i = 0; i < n; ++i) t_[i] = nearest_point(c, pts_[i]).t;
-            return c;
-        }
-        auto t = chord_parameters(pts_);
-        std::copy(t.begin(), t.end(), t_.begin());
-        Bezier c = fit_cubic(pts_, t_);
-        double err = param_error(c);
-        for (int iter = 0; iter < 3 && err > o_.T; ++iter) {
-            std::vector<double> t2 = t_;
-            for (size_t i = 1; i + 1 < n; ++i) t2[i] = newton_step(c, pts_[i], t2[i]);
-            for (size_t i = 1; i + 1 < n; ++i) t2[i] = std::max(t2[i], t2[i - 1]);
-            Bezier d = fit_cubic(pts_, t2);
-            std::swap(t_, t2);
-            double e2 = param_error(d);
-            if (e2 >= err) {
-                std::swap(t_, t2);
-                break;
-            }
-            c = d;
-            err = e2;
-        }
-        return c;
+    // The worst pixel of the current span farther than T from the curve.
+    Violation worst() const {
+        return worst_violation(fit_, pts_, [&](size_t) { return o_.T; });
     }
-
-    // The worst interior pixel against c, measured by the true (nearest
-    // point) distance, among the pixels whose parametric distance, an upper
-    // bound, exceeds T: (distance, index); (0, -1) when every pixel fits.
-    std::pair<double, int> worst(const Bezier& c) const {
-        double best = 0.0;
-        int at = -1;
-        for (size_t i = 1; i + 1 < pts_.size(); ++i) {
-            if (norm2(pts_[i] - c.eval(t_[i])) <= o_.T * o_.T) continue;
-            double d = std::sqrt(nearest_point(c, pts_[i]).distance2);
-            if (d > o_.T && d > best) { best = d; at = int(i); }
-        }
-        return {best, at};
+    bool fits() const {
+        return worst_violation(fit_, pts_, [&](size_t) { return o_.T; }, true).index < 0;
     }
-
-    bool fits(const Bezier& c) const { return worst(c).second < 0; }
 
 private:
-    double param_error(const Bezier& c) const {
-        double e = 0;
-        for (size_t i = 0; i < pts_.size(); ++i) e = std::max(e, norm2(pts_[i] - c.eval(t_[i])));
-        return std::sqrt(e);
-    }
-
     const std::vector<Vec2>& loop_;
     ContourFitOptions o_;
     std::vector<Vec2> pts_;
-    std::vector<double> t_;
+    FittedCurve fit_;
 };
 
 }  // namespace
@@ -134,12 +81,11 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     while (!stack.empty()) {
         Span s = stack.back();
         stack.pop_back();
-        fitter.gather(s);
-        Bezier c = fitter.fit();
+        fitter.fit(s);
         if (s.b - s.a + 1 > kMinSplit) {
-            int at = fitter.worst(c).second;
-            int k = s.a + at;
-            if (at > 0 && k > s.a && k < s.b) {
+            const int at = fitter.worst().index;
+            const int k = s.a + at;
+            if (at > 0 && k < s.b) {
                 stack.push_back({k, s.b});
                 stack.push_back({s.a, k});
                 continue;
@@ -155,9 +101,8 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             size_t prev = (i + knots.size() - 1) % knots.size(), next = (i + 1) % knots.size();
             int a = knots[prev], b = knots[next];
             if (b <= a) b += n;
-            fitter.gather({a, b});
-            Bezier c = fitter.fit();
-            if (fitter.fits(c)) {
+            fitter.fit({a, b});
+            if (fitter.fits()) {
                 knots.erase(knots.begin() + long(i));
                 changed = true;
                 --i;
@@ -169,11 +114,10 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     for (size_t i = 0; i < knots.size(); ++i) {
         int a = knots[i];
         int b = i + 1 < knots.size() ? knots[i + 1] : knots[0] + n;
-        fitter.gather({a, b});
         ContourPiece p;
         p.first = a;
         p.count = b - a;
-        p.bezier = fitter.fit();
+        p.bezier = fitter.fit({a, b}).bezier;
         const int id = int(out.pieces.size());
         for (int j = a; j < b; ++j) {
             out.piece_of[j % n] = id;

@@ -3,28 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/bezier_fit.hpp"
 #include "geometry/bezier_nearest.hpp"
+#include "geometry/curve_fit.hpp"
 
 namespace satinflow {
-namespace {
-
-Bezier fit_points(const std::vector<Vec2>& pts) {
-    if (pts.size() < 3) return Bezier::line(pts.front(), pts.back());
-    auto t = chord_parameters(pts);
-    Bezier c = fit_cubic(pts, t);
-    // One reparameterisation by nearest points improves curved fits.
-    for (size_t i = 1; i + 1 < pts.size(); ++i) t[i] = std::max(t[i - 1], nearest_point(c, pts[i]).t);
-    Bezier d = fit_cubic(pts, t);
-    double ec = 0, ed = 0;
-    for (auto& p : pts) {
-        ec = std::max(ec, nearest_point(c, p).distance2);
-        ed = std::max(ed, nearest_point(d, p).distance2);
-    }
-    return ed < ec ? d : c;
-}
-
-}  // namespace
 
 std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& chains,
                                             const RadiusField& radius, double T) {
@@ -53,18 +35,16 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
             auto [a, b] = stack.back();
             stack.pop_back();
             pts.assign(loop_pts.begin() + a, loop_pts.begin() + b + 1);
-            Bezier c = fit_points(pts);
-            double dmax = -1;
-            int at = -1;
-            for (int i = 1; i + 1 < int(pts.size()); ++i) {
-                double d = std::sqrt(nearest_point(c, pts[i]).distance2);
-                if (d > dmax) { dmax = d; at = i; }
-            }
-            if (at > 0 && b - a >= 4) {
-                const double r = radius.at(chain.pixels[(a + at) % n]);
-                if (dmax > std::min(T, std::max(1.0, r))) {
-                    stack.push_back({a + at, b});
-                    stack.push_back({a, a + at});
+            FittedCurve f = fit_points(pts, false, T);
+            const Bezier& c = f.bezier;
+            if (b - a >= 4) {
+                // Eq. 3.6: the tolerance at a pixel is min(T, its radius).
+                Violation v = worst_violation(f, pts, [&](size_t i) {
+                    return std::min(T, std::max(1.0, radius.at(chain.pixels[(a + i) % n])));
+                });
+                if (v.index > 0) {
+                    stack.push_back({a + v.index, b});
+                    stack.push_back({a, a + v.index});
                     continue;
                 }
             }
