@@ -149,7 +149,9 @@ TEST(Vectorization, CurvesFollowTheirChains) {
             // Curves cover every chain from end to end.
             for (auto& ch : s.chains) {
                 int expect = int(ch.pixels.size()) - (ch.loop() ? 0 : 1);
-                if (ch.pixels.size() >= 2) EXPECT_EQ(covered[ch.id], expect) << rel << " chain " << ch.id;
+                if (ch.pixels.size() >= 2) {
+                    EXPECT_EQ(covered[ch.id], expect) << rel << " chain " << ch.id;
+                }
             }
         }
     }

@@ -12,8 +12,9 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     PruneStats st;
     const int w = skel.width;
     auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
+    GraphWorkspace workspace;
     while (true) {
-        SkeletonGraph g = build_skeleton_graph(skel);
+        SkeletonGraph g = build_skeleton_graph(skel, &workspace);
         // Candidate end branches per junction.
         std::vector<std::vector<int>> candidates(g.nodes.size());
         for (auto& c : g.chains) {

@@ -12,11 +12,20 @@ constexpr int kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 }  // namespace
 
-SkeletonGraph build_skeleton_graph(const Mask& s) {
+SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
     const int w = s.width, h = s.height;
     SkeletonGraph g;
-    std::vector<int> node_of(size_t(w) * h, -1);
-    std::vector<uint8_t> degree(size_t(w) * h, 0);
+    GraphWorkspace local;
+    GraphWorkspace& ws = workspace ? *workspace : local;
+    const size_t n = size_t(w) * h;
+    if (ws.node_of.size() != n) {
+        ws.node_of.assign(n, -1);
+        ws.degree.assign(n, 0);
+        ws.visited.assign(n, 0);
+    }
+    std::vector<int>& node_of = ws.node_of;
+    std::vector<uint8_t>& degree = ws.degree;
+    std::vector<uint8_t>& visited = ws.visited;
     std::vector<int> pixels;
     for (int i = 0; i < w * h; ++i) {
         if (!s.data[i]) continue;
@@ -102,7 +111,6 @@ SkeletonGraph build_skeleton_graph(const Mask& s) {
     }
 
     // Chains from every node, each walked once.
-    std::vector<uint8_t> visited(size_t(w) * h, 0);
     auto add_chain = [&](std::vector<int>&& idx, int from, int to) {
         SkeletonChain c;
         c.id = int(g.chains.size());
@@ -170,6 +178,12 @@ SkeletonGraph build_skeleton_graph(const Mask& s) {
             cur = next;
         }
         add_chain(std::move(loop), -1, -1);
+    }
+    // Leave the workspace clean: only skeleton pixels were written.
+    for (int i : pixels) {
+        node_of[i] = -1;
+        degree[i] = 0;
+        visited[i] = 0;
     }
     return g;
 }

@@ -138,18 +138,13 @@ Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int
                        (p[off[3]] & 1) << 3 | (p[off[4]] & 1) << 4 | (p[off[5]] & 1) << 5 |
                        (p[off[6]] & 1) << 6 | (p[off[7]] & 1) << 7);
     };
-    // Shape pixels on the raster's edge would need bounds checks: the crop's
-    // margin rules them out, but stay correct without it.
-    auto interior = [&](int32_t i) {
-        int x = i % w, y = i / w;
-        return x > 0 && y > 0 && x + 1 < w && y + 1 < h;
-    };
+    // Pixels on the raster's edge need bounds checks; a crop's margin rules
+    // them out, and then neighbours are plain offsets.
     bool all_interior = true;
-    for (int32_t i : order) all_interior = all_interior && interior(i);
     for (int x = 0; x < w && all_interior; ++x)
-        all_interior = !k.data[x] && !k.data[size_t(h - 1) * w + x];
+        all_interior = !(state[x] & 1) && !(state[size_t(h - 1) * w + x] & 1);
     for (int y = 0; y < h && all_interior; ++y)
-        all_interior = !k.data[size_t(y) * w] && !k.data[size_t(y) * w + w - 1];
+        all_interior = !(state[size_t(y) * w] & 1) && !(state[size_t(y) * w + w - 1] & 1);
     auto code = [&](int32_t i) {
         if (all_interior) return code_of(i);
         uint8_t c = 0;
@@ -161,17 +156,22 @@ Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int
         return c;
     };
     std::vector<int32_t> recheck;
+    auto wake = [&](int32_t j) {
+        if (state[j] & 4) {
+            state[j] &= uint8_t(~4);
+            recheck.push_back(j);
+        }
+    };
     auto remove = [&](int32_t i) {
         state[i] = 0;
+        if (all_interior) {
+            for (int d = 0; d < 8; ++d) wake(i + off[d]);
+            return;
+        }
         const int x = i % w, y = i / w;
         for (int d = 0; d < 8; ++d) {
             int nx = x + kDx[d], ny = y + kDy[d];
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            int32_t j = ny * w + nx;
-            if (state[j] & 4) {
-                state[j] &= uint8_t(~4);
-                recheck.push_back(j);
-            }
+            if (nx >= 0 && ny >= 0 && nx < w && ny < h) wake(ny * w + nx);
         }
     };
     for (int32_t i : order) {
