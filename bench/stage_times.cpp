@@ -42,6 +42,7 @@
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
 #include "synthetic.hpp"
+#include "util/process_setup.hpp"
 
 extern char** environ;
 
@@ -228,6 +229,7 @@ int parse_int(const std::string& flag, const char* value, int lo) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    satinflow::prepare_process(argv);  // the same allocator settings as the satinflow program
     try {
         int repeat = 5;
         std::vector<int> synthetic;

@@ -5,9 +5,6 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <cstdlib>
-#include <malloc.h>
-#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -17,6 +14,7 @@
 #include "io/skeleton_svg.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
+#include "util/process_setup.hpp"
 
 namespace fs = std::filesystem;
 using namespace satinflow;
@@ -49,33 +47,8 @@ void print_summary(const SkeletonResult& r) {
 
 }  // namespace
 
-// The skeleton works on a few full-size buffers per shape, and on this kind
-// of virtual machine the first touch of every 4 KiB page costs more than the
-// work done on it. glibc backs its allocations with transparent huge pages
-// when the tunable glibc.malloc.hugetlb=1 is set, which it reads only at
-// start-up: so the program starts itself once more with it, unless the user
-// set GLIBC_TUNABLES or SATINFLOW_NO_HUGEPAGES. If the new start fails, it
-// simply goes on.
-void use_huge_pages(char** argv) {
-    if (std::getenv("GLIBC_TUNABLES") || std::getenv("SATINFLOW_NO_HUGEPAGES")) return;
-    if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
-    ::execv("/proc/self/exe", argv);
-    ::unsetenv("GLIBC_TUNABLES");
-}
-
-// Freed buffers stay in the heap for the next stage to reuse, instead of
-// going back to the kernel and being faulted in again.
-void keep_freed_memory() {
-    ::mallopt(M_MMAP_THRESHOLD, 1 << 30);
-    ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    ::mallopt(M_TOP_PAD, 16 << 20);
-}
-
 int main(int argc, char** argv) {
-#if !defined(__SANITIZE_ADDRESS__)
-    use_huge_pages(argv);
-    keep_freed_memory();
-#endif
+    prepare_process(argv);
     CLI::App app{"satinflow: automatic satin-stitch embroidery digitizing"};
     app.set_version_flag("--version", std::string(SATINFLOW_VERSION));
     app.require_subcommand(1);

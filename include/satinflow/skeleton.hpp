@@ -157,7 +157,7 @@ struct ShapeSkeleton {
 
 // Skeleton of one shape. `crop` holds the shape alone (1) with at least
 // 2 pixels of background (0) around it; `origin` places it in the image.
-ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOptions& options,
+ShapeSkeleton skeletonize_shape(Mask crop, Pixel origin, const SkeletonOptions& options,
                                 int index = 0);
 
 }  // namespace satinflow

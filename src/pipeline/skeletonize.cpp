@@ -63,8 +63,7 @@ SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
             size_t i = next++;
             if (i >= crops.size()) return;
             try {
-                r.shapes[i] = skeletonize_shape(crops[i].mask, crops[i].origin, o.skeleton, int(i));
-                crops[i].mask = {};
+                r.shapes[i] = skeletonize_shape(std::move(crops[i].mask), crops[i].origin, o.skeleton, int(i));
             } catch (...) {
                 if (!failed.exchange(true)) failure = std::current_exception();
             }

@@ -6,8 +6,24 @@
 
 namespace satinflow {
 
+BoundaryParameters::BoundaryParameters(std::vector<std::pair<int32_t, double>> entries) {
+    // Stable sort by index, then keep the last entry of every index.
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& e : entries) {
+        if (!sorted_.empty() && sorted_.back().first == e.first) sorted_.back() = e;
+        else sorted_.push_back(e);
+    }
+}
+
+double BoundaryParameters::at(int32_t index) const {
+    auto it = std::lower_bound(sorted_.begin(), sorted_.end(), index,
+                               [](const auto& e, int32_t i) { return e.first < i; });
+    return it != sorted_.end() && it->first == index ? it->second : 0.0;
+}
+
 void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
-                   const std::vector<double>& q_of) {
+                   const BoundaryParameters& q_of) {
     const int w = shape.mask.width, h = shape.mask.height;
     shape.mapping.assign(shape.curves.size(), {});
     shape.boundary_mapping.assign(shape.boundary_curves.size(), {});
@@ -39,7 +55,7 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
                     double len = norm(v);
                     if (len < 1e-9 || norm2(tan) < 1e-12) continue;
                     double side = cross(tan, v) / (len * norm(tan));
-                    FeaturePoint pt{fp, curve_of[f], q_of[f]};
+                    FeaturePoint pt{fp, curve_of[f], q_of.at(f)};
                     // y points down: a negative cross product is on the left.
                     if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
                     if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }

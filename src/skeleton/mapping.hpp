@@ -4,14 +4,31 @@
 // boundary curve (which skeleton curves and t ranges map to it).
 #pragma once
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 #include "satinflow/skeleton.hpp"
 
 namespace satinflow {
 
+// The parameter q of every traced boundary pixel on its curve, by crop index
+// (a sorted list: boundary pixels are few next to the crop's).
+class BoundaryParameters {
+public:
+    // Takes (crop index, q) in contour order; a pixel traced twice keeps its
+    // last entry, as the curve ID array does.
+    explicit BoundaryParameters(std::vector<std::pair<int32_t, double>> entries);
+    double at(int32_t index) const;
+
+private:
+    std::vector<std::pair<int32_t, double>> sorted_;
+};
+
 // Needs shape.feature, curves, boundary_curves and contours; fills
-// shape.mapping and shape.boundary_mapping. `q_of` holds, per crop pixel, the
-// parameter of a traced boundary pixel on its curve; `curve_of` its curve ID.
+// shape.mapping and shape.boundary_mapping. `curve_of` gives, per crop pixel,
+// the curve ID of a traced boundary pixel (-1 elsewhere).
 void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
-                   const std::vector<double>& q_of);
+                   const BoundaryParameters& q_of);
 
 }  // namespace satinflow

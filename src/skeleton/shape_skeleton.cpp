@@ -71,11 +71,12 @@ void count_graph_topology(ShapeSkeleton& s) {
 
 }  // namespace
 
-ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOptions& o, int index) {
+ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOptions& o, int index) {
     ShapeSkeleton s;
     s.index = index;
     s.origin = origin;
-    s.mask = crop;
+    s.mask = std::move(shape_mask);
+    const Mask& crop = s.mask;
     s.area = crop.count();
     const int w = crop.width, h = crop.height;
     const size_t npix = size_t(w) * h;
@@ -83,7 +84,7 @@ ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOp
 
     // 1. Contours and boundary curves with IDs.
     std::vector<int32_t> curve_of(npix, -1);
-    std::vector<double> q_of(npix, 0.0);
+    std::vector<std::pair<int32_t, double>> q_entries;
     ContourFitOptions fit_options{o.T, o.linear};
     for (auto& traced : trace_contours(crop)) {
         std::vector<Vec2> loop(traced.pixels.size());
@@ -107,7 +108,7 @@ ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOp
             const int id = base + fit.piece_of[i];
             c.pixels.push_back({shift(p, origin), id, fit.t[i]});
             curve_of[size_t(p.y) * w + p.x] = id;
-            q_of[size_t(p.y) * w + p.x] = fit.t[i];
+            q_entries.push_back({p.y * w + p.x, fit.t[i]});
         }
         s.contours.push_back(std::move(c));
     }
@@ -160,7 +161,7 @@ ShapeSkeleton skeletonize_shape(const Mask& crop, Pixel origin, const SkeletonOp
     s.times.vectorization_ms = clock.lap();
 
     // 8. Boundary-skeleton mapping.
-    if (o.mapping) build_mapping(s, curve_of, q_of);
+    if (o.mapping) build_mapping(s, curve_of, BoundaryParameters(std::move(q_entries)));
     s.times.mapping_ms = clock.lap();
     return s;
 }

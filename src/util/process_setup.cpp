@@ -1,0 +1,25 @@
+#include "util/process_setup.hpp"
+
+#include <malloc.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
+namespace satinflow {
+
+void prepare_process(char** argv) {
+#if !defined(__SANITIZE_ADDRESS__)
+    if (!std::getenv("GLIBC_TUNABLES") && !std::getenv("SATINFLOW_NO_HUGEPAGES") &&
+        ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) == 0) {
+        ::execv("/proc/self/exe", argv);
+        ::unsetenv("GLIBC_TUNABLES");
+    }
+    ::mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    ::mallopt(M_TOP_PAD, 16 << 20);
+#else
+    (void)argv;
+#endif
+}
+
+}  // namespace satinflow
