@@ -98,6 +98,23 @@ TEST(Cli, SkeletonOfSampleWritesOutputsAndJsonSummary) {
     fs::remove_all(dir);
 }
 
+TEST(Cli, WorkingResolution) {
+    // Upsampled twice: the working image is twice the size, the topology the same.
+    fs::path dir = temp_dir("scale");
+    fs::path sample = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    CliRun r = run_cli("skeleton " + sample.string() + " -o " + (dir / "out").string() + " --scale 2 --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["working"]["width"], 1000);
+    EXPECT_EQ(j["working"]["height"], 1000);
+    ASSERT_EQ(j["shapes"].size(), 1u);
+    EXPECT_EQ(j["shapes"][0]["cycles"], 2);
+    EXPECT_EQ(j["shapes"][0]["components"], 1);
+    // The area grows by about four.
+    EXPECT_NEAR(double(j["shapes"][0]["area"]) / (4 * 37287.0), 1.0, 0.02);
+    fs::remove_all(dir);
+}
+
 TEST(Cli, BadInputGetsOneLineAndExitCode2) {
     fs::path dir = temp_dir("bad");
     write_bytes(dir / "text.png", "this is not an image\n");
