@@ -30,10 +30,20 @@ public:
         fit_ = fit_points(pts_, o_.linear, o_.T);
         return fit_;
     }
-    // The worst pixel of the current span farther than T from the curve.
-    Violation worst() const {
-        return worst_violation(fit_, pts_, [&](size_t) { return o_.T; });
+    // Where to split the current span: the interior pixel farthest from its
+    // curve point (the parametric distance, as in Ramer's and Schneider's
+    // splitting); -1 for a span without interior pixels.
+    int split_index() const {
+        int at = -1;
+        double best = -1;
+        for (size_t i = 1; i + 1 < pts_.size(); ++i) {
+            double d = norm2(pts_[i] - fit_.bezier.eval(fit_.t[i]));
+            if (d > best) { best = d; at = int(i); }
+        }
+        return at;
     }
+    // Whether every pixel of the current span is within T of the curve (the
+    // true, nearest-point distance).
     bool fits() const {
         return worst_violation(fit_, pts_, [&](size_t) { return o_.T; }, true).index < 0;
     }
@@ -82,8 +92,8 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
         Span s = stack.back();
         stack.pop_back();
         fitter.fit(s);
-        if (s.b - s.a + 1 > kMinSplit) {
-            const int at = fitter.worst().index;
+        if (s.b - s.a + 1 > kMinSplit && !fitter.fits()) {
+            const int at = fitter.split_index();
             const int k = s.a + at;
             if (at > 0 && k < s.b) {
                 stack.push_back({k, s.b});
