@@ -55,11 +55,18 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
                     double len = norm(v);
                     if (len < 1e-9 || norm2(tan) < 1e-12) continue;
                     double side = cross(tan, v) / (len * norm(tan));
-                    FeaturePoint pt{fp, curve_of[f], q_of.at(f)};
                     // y points down: a negative cross product is on the left.
+                    // The parameter q is looked up once a side is chosen.
+                    FeaturePoint pt{fp, f, 0.0};
                     if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
                     if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
                 }
+            }
+            for (auto* side : {&ms.left, &ms.right}) {
+                if (!*side) continue;
+                const int32_t f = (*side)->curve;  // the crop index, until here
+                (*side)->curve = curve_of[f];
+                (*side)->q = q_of.at(f);
             }
             for (const auto* fpp : {&ms.left, &ms.right}) {
                 if (!*fpp) continue;
