@@ -125,6 +125,30 @@ void expect_topology(const SkeletonResult& r, const std::string& what) {
 
 }  // namespace
 
+TEST(Foreground, DirectMaskEqualsThresholdedWeights) {
+    auto check = [](const Image& img, const ForegroundOptions& fo, const std::string& what) {
+        EXPECT_EQ(foreground_mask(img, fo).data, threshold_weight(foreground_weight(img, fo)).data) << what;
+    };
+    for (auto& f : shared_images()) {
+        Image img = load_image(f.string(), {});
+        check(img, {}, f.filename().string());
+        check(img, {true, -1.0}, f.filename().string() + " inverted");
+        check(img, {false, 0.4}, f.filename().string() + " threshold");
+    }
+    // Random colour images with a flat border and soft values.
+    std::mt19937 rng(5);
+    for (int k = 0; k < 50; ++k) {
+        Image img;
+        img.width = 17;
+        img.height = 13;
+        img.channels = 1 + k % 4;
+        img.samples.resize(size_t(17) * 13 * img.channels);
+        for (auto& v : img.samples) v = uint16_t(rng() % 65536);
+        check(img, {}, "random " + std::to_string(k));
+        check(img, {true, -1.0}, "random inverted " + std::to_string(k));
+    }
+}
+
 TEST(FeatureTransform, EqualsBruteForceOnRandomMasks) {
     for (unsigned seed = 0; seed < 3000; ++seed) {
         int w = 1 + seed % 23, h = 1 + (seed / 23) % 19;

@@ -37,10 +37,8 @@ SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
                          " (--max-pixels)");
 
     auto t = std::chrono::steady_clock::now();
-    FloatRaster weight = foreground_weight(image, o.foreground);
-    if (o.scale != 1.0) weight = resample(weight, o.scale);
-    Mask mask = threshold_weight(weight);
-    weight = {};
+    Mask mask = o.scale == 1.0 ? foreground_mask(image, o.foreground)
+                               : threshold_weight(resample(foreground_weight(image, o.foreground), o.scale));
     r.working_width = mask.width;
     r.working_height = mask.height;
     r.mask_ms = ms_since(t);

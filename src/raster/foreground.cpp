@@ -83,19 +83,20 @@ void check_image(const Image& image) {
 
 }  // namespace
 
-FloatRaster foreground_weight(const Image& image, const ForegroundOptions& options) {
+namespace {
+
+// Computes every pixel's weight and hands it to emit(i, w), in pixel order.
+template <class Emit>
+void for_each_weight(const Image& image, const ForegroundOptions& options, Emit&& emit_raw) {
     check_image(image);
     const bool use_threshold = !(options.threshold < 0.0);  // NaN counts as given
     if (use_threshold && !(options.threshold <= 1.0))
         throw InputError("threshold must be between 0 and 1, got " +
                          std::to_string(options.threshold));
 
-    FloatRaster out;
-    out.width = image.width;
-    out.height = image.height;
     const size_t n = size_t(image.width) * image.height;
-    out.values.assign(n, 0.0f);
-    if (n == 0) return out;
+    if (n == 0) return;
+    auto emit = [&](size_t i, float v) { emit_raw(i, options.invert ? 1.0f - v : v); };
 
     const int channels = image.channels;
     const int colour = colour_channels(image);
@@ -107,11 +108,10 @@ FloatRaster foreground_weight(const Image& image, const ForegroundOptions& optio
         for (size_t i = 0; i < n; ++i) {
             const uint16_t* p = samples + i * channels;
             bool opaque = !use_alpha || p[channels - 1] > kMaxSample / 2;
-            out.values[i] = (opaque && luminance(p, colour) < options.threshold) ? 1.0f : 0.0f;
+            emit(i, (opaque && luminance(p, colour) < options.threshold) ? 1.0f : 0.0f);
         }
     } else if (use_alpha) {
-        for (size_t i = 0; i < n; ++i)
-            out.values[i] = float(samples[i * channels + channels - 1] / kMaxSample);
+        for (size_t i = 0; i < n; ++i) emit(i, float(samples[i * channels + channels - 1] / kMaxSample));
     } else {
         // Distance to the border colour, scaled so that the farthest pixel is 1.
         const uint64_t key = border_colour(image, colour);
@@ -135,17 +135,29 @@ FloatRaster foreground_weight(const Image& image, const ForegroundOptions& optio
         // Two passes (largest distance first) rather than a buffer of distances.
         double max_distance2 = 0.0;
         for (size_t i = 0; i < n; ++i) max_distance2 = std::max(max_distance2, distance2(i));
-        if (max_distance2 > 0.0) {
-            const double inv_max = 1.0 / std::sqrt(max_distance2);
-            for (size_t i = 0; i < n; ++i)
-                out.values[i] = float(std::min(1.0, std::sqrt(distance2(i)) * inv_max));
-        }
+        const double inv_max = max_distance2 > 0.0 ? 1.0 / std::sqrt(max_distance2) : 0.0;
+        for (size_t i = 0; i < n; ++i) emit(i, float(std::min(1.0, std::sqrt(distance2(i)) * inv_max)));
     }
+}
 
-    if (options.invert)
-        for (float& v : out.values) v = 1.0f - v;
+}  // namespace
+
+FloatRaster foreground_weight(const Image& image, const ForegroundOptions& options) {
+    FloatRaster out;
+    out.width = image.width;
+    out.height = image.height;
+    out.values.assign(size_t(image.width) * image.height, 0.0f);
+    for_each_weight(image, options, [&](size_t i, float v) { out.values[i] = v; });
     return out;
 }
+
+Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
+    Mask out(image.width, image.height);
+    for_each_weight(image, options, [&](size_t i, float v) { out.data[i] = v > 0.5f; });
+    return out;
+}
+
+
 
 Mask threshold_weight(const FloatRaster& weight) {
     if (weight.width < 0 || weight.height < 0 ||

@@ -17,5 +17,8 @@ namespace satinflow {
 FloatRaster foreground_weight(const Image& image, const ForegroundOptions& options);
 // Shape = weight > 0.5.
 Mask threshold_weight(const FloatRaster& weight);
+// The same as threshold_weight(foreground_weight(image, options)), without the
+// intermediate raster (for the working resolution of the input).
+Mask foreground_mask(const Image& image, const ForegroundOptions& options);
 
 }  // namespace satinflow
