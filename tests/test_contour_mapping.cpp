@@ -12,6 +12,7 @@
 #include "satinflow/query.hpp"
 #include "skeleton/feature_transform.hpp"
 #include "skeleton/pruning.hpp"
+#include "skeleton/reconstruction.hpp"
 #include "skeleton/skeleton_graph.hpp"
 #include "test_support.hpp"
 
@@ -231,4 +232,31 @@ TEST(Query, AgreesWithBruteForce) {
     auto at = q.at(s.curves[0].bezier.eval(0.5));
     EXPECT_LT(at.skeleton.distance, 1e-6);
     EXPECT_TRUE(at.left || at.right);
+}
+
+TEST(Reconstruction, EqualsBruteForce) {
+    std::mt19937 rng(11);
+    for (int k = 0; k < 200; ++k) {
+        const int w = 5 + int(rng() % 30), h = 5 + int(rng() % 30);
+        Mask shape = random_mask(w, h, 0.85, unsigned(k));
+        Mask skel = random_mask(w, h, 0.05, unsigned(k + 1000));
+        for (int x = 0; x < w; ++x) shape.at(x, 0) = shape.at(x, h - 1) = 0;
+        for (size_t i = 0; i < skel.data.size(); ++i) skel.data[i] &= shape.data[i];
+        std::vector<int32_t> d2;
+        feature_transform(shape, &d2);
+        size_t area = 0, missed = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (!shape.at(x, y)) continue;
+                ++area;
+                bool covered = false;
+                for (int ky = 0; ky < h && !covered; ++ky)
+                    for (int kx = 0; kx < w && !covered; ++kx)
+                        if (skel.at(kx, ky))
+                            covered = (x - kx) * (x - kx) + (y - ky) * (y - ky) < d2[size_t(ky) * w + kx];
+                missed += !covered;
+            }
+        const double truth = area ? double(missed) / double(area) : 0.0;
+        EXPECT_DOUBLE_EQ(reconstruction_error(shape, skel, d2), truth) << "mask " << k;
+    }
 }

@@ -10,7 +10,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 
 namespace satinflow {
 namespace {
@@ -19,7 +18,6 @@ constexpr int kMaxDepth = 60;          // subdivision depth limit
 constexpr double kMinWidth = 1e-12;    // smallest interval that is still split
 constexpr double kDedupe = 1e-9;       // roots closer than this are merged
 constexpr double kTolerance = 1e-15;   // polishing stops below this step in t
-constexpr double kNoise = 64 * std::numeric_limits<double>::epsilon();  // relative noise level
 constexpr int kMaxPolish = 100;        // polishing iteration cap
 constexpr long kNodeBudget = 1L << 16; // subdivision node cap per call
 
@@ -45,10 +43,10 @@ constexpr int kDynamic = -1;
 // known at compile time (all buffers then live on the stack) or kDynamic (the
 // buffers come from a caller's scratch area of scratch_size(n) doubles).
 //
-// Rounding makes a coefficient at a piece's end noisy when the polynomial
-// (nearly) vanishes there: such an end is reported as a root when its sign
-// disagrees with its neighbours, and a piece with a noisy end is split again
-// rather than polished, so that polishing only ever sees clean brackets.
+// Polishing works on the piece's own coefficients, the polynomial whose sign
+// changes were counted, never on the original ones: near a piece's end the
+// original can be dominated by rounding (the end may sit on another root),
+// while the piece's Bernstein form stays accurate relative to its values.
 template <int N, class Sink>
 class RootSolver {
     static constexpr bool kFixed = N >= 0;
@@ -59,13 +57,12 @@ public:
 
     void run() {
         const int n = degree();
-        double scale = 0.0;
+        bool any_nonzero = false;
         for (int i = 0; i <= n; ++i) {
             if (!std::isfinite(orig_[i])) return;
-            scale = std::fmax(scale, std::fabs(orig_[i]));
+            any_nonzero = any_nonzero || orig_[i] != 0.0;
         }
-        if (scale == 0.0) return;  // identically zero: no isolated roots
-        noise_ = kNoise * scale;
+        if (!any_nonzero) return;  // identically zero: no isolated roots
         solve(orig_, 0.0, 1.0, 0, kFixed ? nullptr : scratch_ + (n + 1));
     }
 
@@ -88,41 +85,21 @@ private:
         if (lo > n) return;  // vanishes on the whole piece
         int hi = n;
         while (c[hi] == 0.0) --hi;
-        int changes = 0, first_change = -1, last_change = -1;
+        int changes = 0;
         for (int i = lo + 1, prev = lo; i <= hi; ++i) {
             if (c[i] == 0.0) continue;
-            if ((c[i] > 0.0) != (c[prev] > 0.0)) {
-                ++changes;
-                if (first_change < 0) first_change = prev;
-                last_change = i;
-            }
+            changes += (c[i] > 0.0) != (c[prev] > 0.0);
             prev = i;
         }
 
         if (lo > 0) sink_.push(a);
-        bool noisy = false, root_at_b = hi < n;
-        if (std::fabs(c[lo]) <= noise_) {
-            noisy = true;
-            if (first_change == lo) {  // the sign change sits on the end itself
-                sink_.push(a);
-                --changes;
-            }
-        }
-        if (hi > lo && std::fabs(c[hi]) <= noise_) {
-            noisy = true;
-            if (changes > 0 && last_change == hi) {
-                root_at_b = true;
-                --changes;
-            }
-        }
-
-        if (changes == 1 && !noisy) {
+        if (changes == 1) {
             // Exactly one simple root inside: start where the chord of the
             // control polygon crosses zero.
             const double k = lo + (hi - lo) * (c[lo] / (c[lo] - c[hi]));
             const double s = polish(c, k / n, c[lo] > 0.0 ? 1 : -1, kTolerance / (b - a));
             sink_.push(a + (b - a) * s);
-        } else if (changes >= 1) {
+        } else if (changes >= 2) {
             const double m = 0.5 * (a + b);
             if (depth >= kMaxDepth || b - a < kMinWidth || nodes_ >= kNodeBudget) {
                 sink_.push(m);  // a root cluster or a multiple root
@@ -139,7 +116,7 @@ private:
                 solve(right, m, b, depth + 1, right + (n + 1));
             }
         }
-        if (root_at_b) sink_.push(b);
+        if (hi < n) sink_.push(b);
     }
 
     // De Casteljau split at the middle into the two halves' coefficients;
@@ -236,7 +213,6 @@ private:
     int n_;
     double* scratch_;  // dynamic degree: evaluation row, then two rows per level
     Sink& sink_;
-    double noise_ = 0.0;
     long nodes_ = 0;
 };
 

@@ -15,18 +15,19 @@ double reconstruction_error(const Mask& shape, const Mask& skeleton,
         for (int x = 0; x < w; ++x) {
             if (!skeleton.at(x, y)) continue;
             const int64_t d = distance2[size_t(y) * w + x];  // widened for the row arithmetic
-            const int r = int(std::ceil(std::sqrt(double(d))));
-            for (int dy = -r; dy <= r; ++dy) {
-                int yy = y + dy;
-                if (yy < 0 || yy >= h) continue;
-                int64_t rest = d - int64_t(dy) * dy;  // need dx^2 < rest
-                if (rest <= 0) continue;
-                int64_t half = int64_t(std::sqrt(double(rest)));
-                while (half * half >= rest) --half;
-                while ((half + 1) * (half + 1) < rest) ++half;
-                int x0 = std::max<int64_t>(0, x - half), x1 = std::min<int64_t>(w - 1, x + half);
-                diff[size_t(yy) * (w + 1) + x0] += 1;
-                diff[size_t(yy) * (w + 1) + x1 + 1] -= 1;
+            // Row dy of the disk spans |dx| <= half(dy), the largest half with
+            // half^2 + dy^2 < d; half only shrinks as |dy| grows, so it is
+            // found incrementally instead of by a square root per row.
+            int64_t half = int64_t(std::sqrt(double(d)));
+            for (int64_t dy = 0; dy * dy < d; ++dy) {
+                while (half >= 0 && half * half + dy * dy >= d) --half;
+                const int64_t x0 = std::max<int64_t>(0, x - half), x1 = std::min<int64_t>(w - 1, x + half);
+                for (int64_t yy : {int64_t(y) - dy, int64_t(y) + dy}) {
+                    if (yy < 0 || yy >= h || (dy == 0 && yy != y)) continue;
+                    diff[size_t(yy) * (w + 1) + x0] += 1;
+                    diff[size_t(yy) * (w + 1) + x1 + 1] -= 1;
+                    if (dy == 0) break;
+                }
             }
         }
     }
