@@ -10,6 +10,7 @@
 #include "raster/foreground.hpp"
 #include "raster/image_io.hpp"
 #include "satinflow/pipeline.hpp"
+#include "skeleton/axis_topology.hpp"
 #include "skeleton/feature_transform.hpp"
 #include "skeleton/skeleton_graph.hpp"
 #include "skeleton/thinning.hpp"
@@ -207,6 +208,42 @@ TEST(Thinning, SimpleTableMatchesDefinitionByRelabelling) {
         bool keeps = c0 == c1 && h0 == h1 && code != 0;
         EXPECT_EQ(is_simple(uint8_t(code)), keeps) << "code " << code;
     }
+}
+
+TEST(Thinning, ShortcutKeepsTopologyLikeFullThinning) {
+    // On every shared image: the medial-axis shortcut, when it applies, gives
+    // the same components and cycles as thinning the whole shape.
+    int taken = 0, total = 0;
+    for (auto& f : shared_images()) {
+        Mask m = load_mask(f);
+        for (auto& crop : split_shapes(m, 2)) {
+            auto r = skeletonize_shape(crop.mask, crop.origin, {}, 0);
+            Mask axis(r.mask.width, r.mask.height);
+            for (auto& p : r.medial_axis) axis.data[r.local_index(p)] = 1;
+            std::vector<int32_t> d2;
+            feature_transform(r.mask, &d2);
+            Mask filled = axis;
+            const bool shortcut = fill_axis_holes(r.mask, r.holes, filled);
+            ++total;
+            taken += shortcut;
+            Mask full = thin_skeleton(r.mask, axis, d2, -1);
+            Mask fast = thin_skeleton(r.mask, axis, d2, r.holes);
+            EXPECT_EQ(count_components8(full), 1) << f.filename();
+            EXPECT_EQ(count_components8(fast), 1) << f.filename();
+            EXPECT_EQ(count_holes4(full), r.holes) << f.filename();
+            EXPECT_EQ(count_holes4(fast), r.holes) << f.filename();
+            // Both are thin: no pixel is simple and has two or more neighbours.
+            for (const Mask* k : {&full, &fast})
+                for (int y = 0; y < k->height; ++y)
+                    for (int x = 0; x < k->width; ++x) {
+                        if (!k->at(x, y)) continue;
+                        uint8_t c = neighbourhood(*k, x, y);
+                        EXPECT_FALSE(is_simple(c) && __builtin_popcount(c) >= 2) << f.filename();
+                    }
+        }
+    }
+    std::printf("medial-axis shortcut taken for %d of %d shapes\n", taken, total);
+    EXPECT_GT(taken, 0);
 }
 
 TEST(SkeletonGraph, CountsOnHandDrawnShapes) {

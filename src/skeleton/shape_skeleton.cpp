@@ -128,7 +128,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     s.times.medial_axis_ms = clock.lap();
 
     // Thin skeleton with the shape's topology.
-    Mask skel = thin_skeleton(crop, ima, d2);
+    Mask skel = thin_skeleton(crop, ima, d2, s.holes);
     s.times.thinning_ms = clock.lap();
 
     // 4-5. Graph and pruning.

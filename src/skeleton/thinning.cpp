@@ -1,5 +1,7 @@
 #include "skeleton/thinning.hpp"
 
+#include "skeleton/axis_topology.hpp"
+
 #include <algorithm>
 #include <array>
 #include <numeric>
@@ -104,8 +106,16 @@ void thin_to_one_pixel(Mask& k) {
     }
 }
 
-Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2) {
+Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,
+                   int shape_holes) {
     const int w = shape.width, h = shape.height;
+    if (shape_holes >= 0) {
+        Mask axis = anchors;
+        if (fill_axis_holes(shape, shape_holes, axis)) {
+            thin_to_one_pixel(axis);
+            return axis;
+        }
+    }
     Mask k = shape;
     // Phase 1: removal of simple non-anchor pixels in order of increasing
     // squared distance, raster order within a distance (a counting sort, so

@@ -28,6 +28,11 @@ bool is_simple(uint8_t code);
 void thin_to_one_pixel(Mask& m);
 
 // `distance2` is the squared distance to the background of every pixel.
-Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2);
+// With `shape_holes` >= 0 (the shape's number of holes), the medial axis is
+// thinned on its own when it already has the shape's topology after its
+// background-free holes are filled (see axis_topology.hpp), which is the
+// common case and much cheaper; -1 always thins the whole shape.
+Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,
+                   int shape_holes = -1);
 
 }  // namespace satinflow
