@@ -9,6 +9,8 @@
 
 #include "raster/components.hpp"
 
+#include "raster/runs.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -96,55 +98,14 @@ private:
 
 }  // namespace
 
-// split_shapes labels runs, not pixels: the maximal horizontal runs of shape
-// pixels of each row, joined by union-find when they touch a run of the row
-// above (8-connectivity: overlapping or diagonally adjacent). The cost is one
-// pass over the pixels plus work per run, and the crops are filled run by run.
+// split_shapes labels runs, not pixels (raster/runs.hpp), and fills the
+// crops run by run.
 std::vector<ShapeCrop> split_shapes(const Mask& mask, int margin) {
     check_mask(mask);
     if (margin < 1) throw std::invalid_argument("split_shapes: margin must be at least 1");
-    const int w = mask.width, h = mask.height;
-
-    struct Run {
-        int y, x0, x1;  // inclusive
-    };
-    std::vector<Run> runs;
-    std::vector<size_t> row_begin(size_t(h) + 1, 0);
-    for (int y = 0; y < h; ++y) {
-        row_begin[y] = runs.size();
-        const uint8_t* row = mask.data.data() + size_t(y) * w;
-        int x = 0;
-        while (x < w) {
-            while (x < w && !row[x]) ++x;
-            if (x == w) break;
-            const int x0 = x;
-            while (x < w && row[x]) ++x;
-            runs.push_back({y, x0, x - 1});
-        }
-    }
-    row_begin[h] = runs.size();
-
-    std::vector<uint32_t> parent(runs.size());
-    for (size_t i = 0; i < parent.size(); ++i) parent[i] = uint32_t(i);
-    auto find = [&](uint32_t a) {
-        while (parent[a] != a) a = parent[a] = parent[parent[a]];
-        return a;
-    };
-    auto unite = [&](uint32_t a, uint32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    };
-    for (int y = 1; y < h; ++y) {
-        size_t i = row_begin[y - 1], j = row_begin[y];
-        const size_t i_end = row_begin[y], j_end = row_begin[y + 1];
-        // Two pointers: runs touch when each starts at most one past the other's end.
-        while (i < i_end && j < j_end) {
-            if (runs[i].x0 <= runs[j].x1 + 1 && runs[j].x0 <= runs[i].x1 + 1) unite(uint32_t(i), uint32_t(j));
-            if (runs[i].x1 < runs[j].x1) ++i;
-            else ++j;
-        }
-    }
+    const Runs r = runs_of(mask, true);
+    const std::vector<Run>& runs = r.runs;
+    const std::vector<uint32_t> root = label_runs(r, true);
 
     // Components numbered in raster order of their first pixel (= first run).
     std::vector<int> component_of_root(runs.size(), -1);
@@ -155,20 +116,19 @@ std::vector<ShapeCrop> split_shapes(const Mask& mask, int margin) {
         size_t area = 0;
     };
     std::vector<Extent> extents;
-    for (size_t r = 0; r < runs.size(); ++r) {
-        const uint32_t root = find(uint32_t(r));
-        if (component_of_root[root] < 0) {
-            component_of_root[root] = int(extents.size());
+    for (size_t k = 0; k < runs.size(); ++k) {
+        if (component_of_root[root[k]] < 0) {
+            component_of_root[root[k]] = int(extents.size());
             extents.emplace_back();
         }
-        const int c = component_of_root[root];
-        component[r] = c;
+        const int c = component_of_root[root[k]];
+        component[k] = c;
         Extent& e = extents[c];
-        e.x0 = std::min(e.x0, runs[r].x0);
-        e.x1 = std::max(e.x1, runs[r].x1);
-        e.y0 = std::min(e.y0, runs[r].y);
-        e.y1 = std::max(e.y1, runs[r].y);
-        e.area += size_t(runs[r].x1 - runs[r].x0 + 1);
+        e.x0 = std::min(e.x0, runs[k].x0);
+        e.x1 = std::max(e.x1, runs[k].x1);
+        e.y0 = std::min(e.y0, runs[k].y);
+        e.y1 = std::max(e.y1, runs[k].y);
+        e.area += size_t(runs[k].x1 - runs[k].x0 + 1);
     }
 
     std::vector<ShapeCrop> crops(extents.size());
@@ -179,10 +139,10 @@ std::vector<ShapeCrop> split_shapes(const Mask& mask, int margin) {
         crops[k].area = e.area;
     }
     // Each crop receives only its own component's runs.
-    for (size_t r = 0; r < runs.size(); ++r) {
-        ShapeCrop& crop = crops[component[r]];
-        uint8_t* row = &crop.mask.at(runs[r].x0 - crop.origin.x, runs[r].y - crop.origin.y);
-        std::fill(row, row + (runs[r].x1 - runs[r].x0 + 1), uint8_t(1));
+    for (size_t k = 0; k < runs.size(); ++k) {
+        ShapeCrop& crop = crops[component[k]];
+        uint8_t* row = &crop.mask.at(runs[k].x0 - crop.origin.x, runs[k].y - crop.origin.y);
+        std::fill(row, row + (runs[k].x1 - runs[k].x0 + 1), uint8_t(1));
     }
     return crops;
 }
