@@ -44,31 +44,49 @@ private:
 
 Pixel shift(Pixel p, Pixel o) { return {p.x + o.x, p.y + o.y}; }
 
-// Components and independent cycles of the skeleton from its graph: nodes
-// joined by chains (union-find), each pure loop one component with one cycle;
-// cycles = chains - nodes + components (Euler). Costs nothing per pixel.
-void count_graph_topology(ShapeSkeleton& s) {
+// Components of the skeleton from its graph (nodes joined by chains, each
+// pure loop a component of its own), and cycles from the Euler number of the
+// pixel set, cycles = components - Euler: for 8-connected pixels with
+// 4-connected holes, Euler = pixels - adjacent pairs (8-adjacency) +
+// triangles - full 2 x 2 blocks, counted over the 2 x 2 windows that hold a
+// skeleton pixel. (Cycles inside a junction's pixel cluster are counted too,
+// which the graph alone would miss.) Costs nothing per crop pixel.
+void count_topology(ShapeSkeleton& s, const Mask& skel) {
     std::vector<int> parent(s.nodes.size());
     for (size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
     auto find = [&](int a) {
         while (parent[a] != a) a = parent[a] = parent[parent[a]];
         return a;
     };
-    int edges = 0, loops = 0;
+    int loops = 0;
     for (auto& c : s.chains) {
-        if (c.loop()) {
-            ++loops;
-            continue;
-        }
-        ++edges;
-        parent[find(c.from)] = find(c.to);
+        if (c.loop()) ++loops;
+        else parent[find(c.from)] = find(c.to);
     }
     int roots = 0;
     for (size_t i = 0; i < parent.size(); ++i) roots += find(int(i)) == int(i);
     s.components = roots + loops;
-    s.cycles = edges - int(s.nodes.size()) + roots + loops;
-}
 
+    int64_t euler = 0;
+    for (const Pixel& g : s.skeleton_pixels) {
+        const int x = g.x - s.origin.x, y = g.y - s.origin.y;
+        euler += 1;
+        // Pairs counted from their upper or left pixel: E, SW, S, SE.
+        euler -= skel.get(x + 1, y) + skel.get(x - 1, y + 1) + skel.get(x, y + 1) + skel.get(x + 1, y + 1);
+        // 2 x 2 windows counted from their first set pixel in raster order.
+        for (int wy = y - 1; wy <= y; ++wy)
+            for (int wx = x - 1; wx <= x; ++wx) {
+                const int a = skel.get(wx, wy), b = skel.get(wx + 1, wy), c = skel.get(wx, wy + 1),
+                          d = skel.get(wx + 1, wy + 1);
+                const Pixel first = a ? Pixel{wx, wy} : b ? Pixel{wx + 1, wy} : c ? Pixel{wx, wy + 1} : Pixel{wx + 1, wy + 1};
+                if (!(first == Pixel{x, y})) continue;
+                const int n = a + b + c + d;
+                if (n == 3) euler += 1;
+                if (n == 4) euler += 4 - 1;
+            }
+    }
+    s.cycles = s.components - int(euler);
+}
 }  // namespace
 
 ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOptions& o, int index) {
@@ -150,7 +168,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
         if (n.kind == NodeKind::end) ++s.end_points;
         else ++s.branch_points;
     }
-    count_graph_topology(s);
+    count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();
     s.reconstruction_error = reconstruction_error(crop, skel, d2);
     s.times.pruning_ms = clock.lap();
