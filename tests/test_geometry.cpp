@@ -521,10 +521,15 @@ TEST(CurveIndex, MatchesBruteForceOnRandomCurves) {
             const double size = uniform(rng, 0.1, 20.0);
             Bezier c;
             for (auto& p : c.p) p = o + random_point(rng, -size, size);
+            if (i % 7 == 3) c.p[1] = c.p[2] = c.p[3] = c.p[0];  // a point
             curves.push_back(c);
         }
         std::vector<Vec2> queries;
-        for (int i = 0; i < 1000; ++i) queries.push_back(random_point(rng, -150, 150));
+        for (int i = 0; i < 1000; ++i) {
+            // A quarter of the queries lie on a curve.
+            queries.push_back(i % 4 == 0 ? curves[rng() % n].eval(uniform(rng, 0.0, 1.0))
+                                         : random_point(rng, -150, 150));
+        }
         SCOPED_TRACE(n);
         expect_index_matches(curves, queries);
     }
@@ -552,12 +557,19 @@ TEST(CurveIndex, TiesGoToTheLowestIndex) {
     }
     expect_index_matches(curves, queries);
 
-    // The ties are real: duplicated curves always tie.
+    // The ties are real (duplicated curves always tie), and the hit is the
+    // first of the tying curves.
     int ties = 0;
+    const CurveIndex index(curves);
     for (const Vec2& q : queries) {
-        const CurveHit hit = nearest_curve_brute_force(curves, q);
-        for (int i = hit.curve + 1; i < int(curves.size()); ++i) {
-            ties += nearest_point(curves[i], q).distance2 == hit.nearest.distance2;
+        const CurveHit hit = index.nearest(q);
+        for (int i = 0; i < int(curves.size()); ++i) {
+            const double d2 = nearest_point(curves[i], q).distance2;
+            if (i < hit.curve) {
+                EXPECT_GT(d2, hit.nearest.distance2);
+            } else if (i > hit.curve) {
+                ties += d2 == hit.nearest.distance2;
+            }
         }
     }
     EXPECT_GE(ties, 1000);
