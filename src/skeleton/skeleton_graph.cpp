@@ -42,8 +42,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
         }
     };
 
-    // Junctions: 8-connected clusters of branch pixels, plus pixels all of
-    // whose neighbours lie in one cluster.
+    // Junctions: 8-connected clusters of branch pixels, plus the non-end
+    // pixels all of whose neighbours lie in one cluster.
     for (int i : pixels) {
         if (degree[i] < 3 || node_of[i] >= 0) continue;
         SkeletonNode n;
@@ -65,7 +65,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
         }
         for (size_t m = 0; m < members.size(); ++m) {
             for_neighbours(members[m], [&](int q) {
-                if (node_of[q] >= 0) return;
+                if (node_of[q] >= 0 || degree[q] < 2) return;  // an end pixel stays an end
                 bool inside = true;
                 for_neighbours(q, [&](int r) { inside = inside && node_of[r] == n.id; });
                 if (inside) {
