@@ -30,7 +30,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
     for (int i = 0; i < w * h; ++i) {
         if (!s.data[i]) continue;
         pixels.push_back(i);
-        degree[i] = uint8_t(__builtin_popcount(neighbourhood(s, i % w, i / w)));
+        degree[i] = uint8_t(neighbour_count(neighbourhood(s, i % w, i / w)));
     }
     auto for_neighbours = [&](int i, auto&& f) {
         int x = i % w, y = i / w;

@@ -55,7 +55,15 @@ std::array<uint8_t, 256> make_simple_table() {
 
 const std::array<uint8_t, 256> kSimple = make_simple_table();
 
-inline int popcount8(uint8_t c) { return __builtin_popcount(c); }
+constexpr std::array<uint8_t, 256> make_count_table() {
+    std::array<uint8_t, 256> t{};
+    for (int c = 0; c < 256; ++c)
+        for (int k = 0; k < 8; ++k) t[c] = uint8_t(t[c] + ((c >> k) & 1));
+    return t;
+}
+constexpr std::array<uint8_t, 256> kCount = make_count_table();
+
+inline int popcount8(uint8_t c) { return kCount[c]; }
 
 }  // namespace
 
@@ -73,6 +81,7 @@ uint8_t neighbourhood(const Mask& m, int x, int y) {
 }
 
 bool is_simple(uint8_t code) { return kSimple[code] != 0; }
+int neighbour_count(uint8_t code) { return kCount[code]; }
 
 void thin_to_one_pixel(Mask& k) {
     const int w = k.width, h = k.height;

@@ -22,6 +22,9 @@ namespace satinflow {
 uint8_t neighbourhood(const Mask& m, int x, int y);
 // Whether a pixel with this neighbourhood is simple.
 bool is_simple(uint8_t code);
+// Number of neighbours in the neighbourhood (a table: no popcount instruction
+// is assumed).
+int neighbour_count(uint8_t code);
 
 // Removes simple pixels that are not end points until the set is one pixel
 // wide (the second phase of thin_skeleton).
