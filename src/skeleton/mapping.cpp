@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace satinflow {
 
@@ -27,8 +26,10 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
     const int w = shape.mask.width, h = shape.mask.height;
     shape.mapping.assign(shape.curves.size(), {});
     shape.boundary_mapping.assign(shape.boundary_curves.size(), {});
-    // (boundary curve, skeleton curve) -> accumulated ranges
-    std::map<std::pair<int, int>, BoundaryMapping> acc;
+    // Per skeleton curve, the ranges accumulated for each boundary curve it
+    // maps to (slot[boundary curve] indexes `open`, -1 when untouched).
+    std::vector<int> slot(shape.boundary_curves.size(), -1);
+    std::vector<std::pair<int, BoundaryMapping>> open;
     for (const auto& sc : shape.curves) {
         const auto& chain = shape.chains[sc.chain];
         auto& samples = shape.mapping[sc.id];
@@ -70,28 +71,31 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
             }
             for (const auto* fpp : {&ms.left, &ms.right}) {
                 if (!*fpp) continue;
-                auto key = std::make_pair((*fpp)->curve, sc.id);
-                auto it = acc.find(key);
-                if (it == acc.end()) {
+                const int bc = (*fpp)->curve;
+                if (slot[bc] < 0) {
+                    slot[bc] = int(open.size());
                     BoundaryMapping bm;
                     bm.skeleton_curve = sc.id;
                     bm.t_min = bm.t_max = ms.t;
                     bm.q_min = bm.q_max = (*fpp)->q;
-                    bm.samples = 1;
-                    acc.emplace(key, bm);
-                } else {
-                    auto& bm = it->second;
-                    bm.t_min = std::min(bm.t_min, ms.t);
-                    bm.t_max = std::max(bm.t_max, ms.t);
-                    bm.q_min = std::min(bm.q_min, (*fpp)->q);
-                    bm.q_max = std::max(bm.q_max, (*fpp)->q);
-                    ++bm.samples;
+                    open.push_back({bc, bm});
                 }
+                auto& bm = open[slot[bc]].second;
+                bm.t_min = std::min(bm.t_min, ms.t);
+                bm.t_max = std::max(bm.t_max, ms.t);
+                bm.q_min = std::min(bm.q_min, (*fpp)->q);
+                bm.q_max = std::max(bm.q_max, (*fpp)->q);
+                ++bm.samples;
             }
             samples.push_back(ms);
         }
+        // Skeleton curves come in id order, so every list stays sorted by it.
+        for (auto& [bc, bm] : open) {
+            shape.boundary_mapping[bc].push_back(bm);
+            slot[bc] = -1;
+        }
+        open.clear();
     }
-    for (auto& [key, bm] : acc) shape.boundary_mapping[key.first].push_back(bm);
 }
 
 }  // namespace satinflow
