@@ -1,7 +1,7 @@
 // Property tests of the whole skeleton pipeline on thousands of generated
 // masks: random blobs, salt-and-pepper noise, thin lines, checkerboards,
 // spirals, diagonals, rings, rectangles, tiny letters, masks touching the
-// image border, 1xN and Nx1 strips and every mask of up to 9 pixels.
+// image border, 1xN and Nx1 strips and every mask of up to 10 pixels.
 //
 // For every mask and every shape of the result the invariants below must
 // hold; a failure names the generator and the seed (and prints the mask as
@@ -384,7 +384,8 @@ bool adjacent8(Pixel a, Pixel b) {
 struct Stats {
     size_t masks = 0, empty_masks = 0, runs = 0, shapes = 0, shapes_with_holes = 0;
     size_t vanished = 0, isolated_end_nodes = 0, end_nodes = 0, branch_nodes = 0;
-    size_t branch_nodes_with_2 = 0, curves = 0, mapping_samples = 0;
+    size_t branch_nodes_with_2 = 0, branch_nodes_under_2 = 0;
+    size_t curves = 0, mapping_samples = 0;
     size_t thread_comparisons = 0, border_comparisons = 0;
     size_t border_skeleton_differences = 0;
     std::map<std::string, size_t> failures;  // property -> failing runs
@@ -426,7 +427,11 @@ private:
     bool mask_printed_ = false;
 };
 
-std::string px(Pixel p) { return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")"; }
+std::string px(Pixel p) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "(%d,%d)", p.x, p.y);
+    return buf;
+}
 
 // All invariants of one result for mask `m`, whose pixel (0, 0) is working
 // pixel `offset`.
@@ -565,6 +570,17 @@ void check_result(const Mask& m, const SkeletonResult& r, Pixel offset, const Pi
             } else {
                 ++st.branch_nodes;
                 if (ends[ni] == 2) ++st.branch_nodes_with_2;
+                if (ends[ni] < 2) ++st.branch_nodes_under_2;
+                // A pixel with one skeleton neighbour is an end point (the
+                // graph's definition), never part of a junction.
+                for (const Pixel& p : nd.pixels) {
+                    int degree = 0;
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx)
+                            degree += (dx || dy) && on_skeleton({p.x + dx, p.y + dy});
+                    c.expect(degree != 1, "a pixel with one skeleton neighbour is an end node",
+                             [&] { return nname + " holds " + px(p); });
+                }
                 c.expect(ends[ni] >= 2, "branch node has >= 3 chain ends (2 allowed after pruning)",
                          [&] { return nname + " at " + px(nd.pixels[0]) + ": " + std::to_string(ends[ni]); });
             }
@@ -784,10 +800,12 @@ void report(const std::string& name, const Stats& st, double seconds) {
     std::printf(
         "[%s] %zu masks (%zu empty), %zu pipeline runs, %zu shapes (%zu with holes), %zu vanished, "
         "%zu curves, %zu mapping samples; nodes: %zu end (%zu isolated pixels), %zu branch (%zu left with 2 "
-        "chain ends); %zu thread comparisons, %zu unpadded comparisons (%zu with other skeleton pixels); %.2f s\n",
+        "chain ends, %zu with fewer); %zu thread comparisons, "
+        "%zu unpadded comparisons (%zu with other skeleton pixels); %.2f s\n",
         name.c_str(), st.masks, st.empty_masks, st.runs, st.shapes, st.shapes_with_holes, st.vanished, st.curves,
         st.mapping_samples, st.end_nodes, st.isolated_end_nodes, st.branch_nodes, st.branch_nodes_with_2,
-        st.thread_comparisons, st.border_comparisons, st.border_skeleton_differences, seconds);
+        st.branch_nodes_under_2, st.thread_comparisons, st.border_comparisons,
+        st.border_skeleton_differences, seconds);
     for (auto& [property, n] : st.failures) std::printf("[%s]   FAILED %zu runs: %s\n", name.c_str(), n, property.c_str());
     std::fflush(stdout);
 }
@@ -811,16 +829,16 @@ void run_generator(const std::string& name, const Generator& gen, unsigned base,
 
 }  // namespace
 
-TEST(RandomMasks, Blobs) { run_generator("blobs", gen_blobs, 100000, 500); }
-TEST(RandomMasks, SaltAndPepper) { run_generator("noise", gen_noise, 200000, 700); }
-TEST(RandomMasks, ThinLines) { run_generator("lines", gen_lines, 300000, 600); }
-TEST(RandomMasks, Checkerboards) { run_generator("checker", gen_checker, 400000, 400); }
-TEST(RandomMasks, Spirals) { run_generator("spiral", gen_spiral, 500000, 200); }
-TEST(RandomMasks, Diagonals) { run_generator("diagonals", gen_diagonals, 600000, 500); }
-TEST(RandomMasks, Rings) { run_generator("rings", gen_rings, 700000, 400); }
-TEST(RandomMasks, Rectangles) { run_generator("rects", gen_rects, 800000, 500); }
-TEST(RandomMasks, TouchingTheBorder) { run_generator("border", gen_border, 900000, 600, true); }
-TEST(RandomMasks, Strips1xNAndNx1) { run_generator("strips", gen_strips, 1000000, 400, true); }
+TEST(RandomMasks, Blobs) { run_generator("blobs", gen_blobs, 100000, 1000); }
+TEST(RandomMasks, SaltAndPepper) { run_generator("noise", gen_noise, 200000, 1200); }
+TEST(RandomMasks, ThinLines) { run_generator("lines", gen_lines, 300000, 1500); }
+TEST(RandomMasks, Checkerboards) { run_generator("checker", gen_checker, 400000, 1000); }
+TEST(RandomMasks, Spirals) { run_generator("spiral", gen_spiral, 500000, 400); }
+TEST(RandomMasks, Diagonals) { run_generator("diagonals", gen_diagonals, 600000, 1500); }
+TEST(RandomMasks, Rings) { run_generator("rings", gen_rings, 700000, 1200); }
+TEST(RandomMasks, Rectangles) { run_generator("rects", gen_rects, 800000, 1200); }
+TEST(RandomMasks, TouchingTheBorder) { run_generator("border", gen_border, 900000, 1200, true); }
+TEST(RandomMasks, Strips1xNAndNx1) { run_generator("strips", gen_strips, 1000000, 1000, true); }
 
 // Tiny letters, 8 to 16 pixels high, upright or rotated.
 TEST(RandomMasks, TinyLetters) {
@@ -840,17 +858,17 @@ TEST(RandomMasks, TinyLetters) {
         const double angle = coin(g, 0.4) ? 0.0 : unif(g, -45, 45);
         return render_glyph(font, ch, size, angle);
     };
-    run_generator("letters", gen, 1100000, 500);
+    run_generator("letters", gen, 1100000, 1200);
 }
 
-// Every mask of up to 9 pixels (1x1 to 1x9, 2x2 to 2x4, 3x3, and the
+// Every mask of up to 10 pixels (1x1 to 1x10, 2x2 to 2x5, 3x3, and the
 // transposes): the seed is the bit pattern, bit y * w + x = pixel (x, y).
 TEST(RandomMasks, EveryTinyMask) {
     Stats st;
     const auto t0 = std::chrono::steady_clock::now();
     size_t ordinal = 0;
-    for (int w = 1; w <= 9; ++w)
-        for (int h = 1; w * h <= 9; ++h) {
+    for (int w = 1; w <= 10; ++w)
+        for (int h = 1; w * h <= 10; ++h) {
             const int n = w * h;
             for (unsigned code = 0; code < (1u << n); ++code) {
                 Mask m(w, h);
