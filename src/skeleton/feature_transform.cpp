@@ -1,6 +1,7 @@
 #include "skeleton/feature_transform.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace satinflow {
 
@@ -36,28 +37,52 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
 
     // Stage 2, per row: lower envelope of the parabolas
     // f_u(x) = (x - u)^2 + g(u)^2, g(u) = vertical distance in column u.
+    // Only shape pixels need an answer (a background pixel is its own
+    // feature), and a background column of the row is dominated by the end of
+    // its background run that faces the shape, so the envelope is built over
+    // the row's shape columns and those run ends only.
     std::vector<int64_t> g2(w);
     std::vector<int> s(w), t(w), cols;
     std::vector<int32_t> r(w);
     cols.reserve(w);
     for (int y = 0; y < h; ++y) {
         int32_t* out = row.data() + size_t(y) * w;
+        int32_t* d2 = distance2 ? distance2->data() + size_t(y) * w : nullptr;
+        const uint8_t* m = mask.data.data() + size_t(y) * w;
         std::copy(out, out + w, r.begin());
         cols.clear();
+        bool any_shape = false;
         for (int u = 0; u < w; ++u) {
             if (r[u] < 0) continue;
+            const bool bg = !m[u];
+            // The inside of a background run matters only for its own answer.
+            if (bg && !((u > 0 && m[u - 1]) || (u + 1 < w && m[u + 1]))) continue;
+            any_shape = any_shape || !bg;
             int64_t d = y - r[u];
             g2[u] = d * d;
             cols.push_back(u);
         }
-        if (cols.empty()) continue;
+        if (!any_shape) {
+            // No shape pixel in the row: background pixels are their own
+            // features, and there is nothing else to answer.
+            for (int x = 0; x < w; ++x) {
+                if (m[x]) continue;
+                out[x] = y * w + x;
+                if (d2) d2[x] = 0;
+            }
+            continue;
+        }
         auto f = [&](int x, int u) { return int64_t(x - u) * (x - u) + g2[u]; };
-        // Separator: the first x at which u's parabola is below i's (i < u).
+        // Separator: the first x at which u's parabola is below i's (i < u),
+        // floor(num / den). In double: |num| < 2^53, and a quotient just below
+        // an integer k differs from it by at least 1 / den, relatively far more
+        // than the rounding error, so the floor is exact (and far cheaper
+        // than a 64-bit integer division).
         auto sep = [&](int i, int u) {
-            int64_t num = int64_t(u) * u - int64_t(i) * i + g2[u] - g2[i];
-            int64_t den = 2 * int64_t(u - i);
-            int64_t q = num / den;
-            if (num % den != 0 && num < 0) --q;  // floor division
+            const int64_t num = int64_t(u) * u - int64_t(i) * i + g2[u] - g2[i];
+            const double qd = double(num) / double(2 * int64_t(u - i));
+            int64_t q = int64_t(qd);
+            if (double(q) > qd) --q;
             return q;
         };
         int q = 0;
@@ -79,11 +104,15 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
                 }
             }
         }
-        int32_t* d2 = distance2 ? distance2->data() + size_t(y) * w : nullptr;
         for (int x = w - 1; x >= 0; --x) {
+            while (q > 0 && t[q] > x) --q;
+            if (!m[x] && r[x] == y) {
+                out[x] = y * w + x;  // background: its own feature
+                if (d2) d2[x] = 0;
+                continue;
+            }
             out[x] = r[s[q]] * w + s[q];
             if (d2) d2[x] = int32_t(f(x, s[q]));
-            if (x == t[q]) --q;
         }
     }
     return row;
