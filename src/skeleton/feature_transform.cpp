@@ -53,18 +53,18 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
         cols.clear();
         bool any_shape = false;
         for (int u = 0; u < w; ++u) {
+            any_shape = any_shape || m[u];
             if (r[u] < 0) continue;
             const bool bg = !m[u];
             // The inside of a background run matters only for its own answer.
             if (bg && !((u > 0 && m[u - 1]) || (u + 1 < w && m[u + 1]))) continue;
-            any_shape = any_shape || !bg;
             int64_t d = y - r[u];
             g2[u] = d * d;
             cols.push_back(u);
         }
-        if (!any_shape) {
-            // No shape pixel in the row: background pixels are their own
-            // features, and there is nothing else to answer.
+        if (!any_shape || cols.empty()) {
+            // No shape pixel in the row (background pixels are their own
+            // features), or no background anywhere (nothing to find).
             for (int x = 0; x < w; ++x) {
                 if (m[x]) continue;
                 out[x] = y * w + x;
