@@ -75,6 +75,7 @@ struct Shape {
     std::vector<int32_t> curve_of;
     std::vector<double> q_of;
     std::vector<int32_t> feature;
+    int holes = 0;
     Distance2 d2;
     Mask medial_axis;
     Mask thin;
@@ -105,7 +106,9 @@ void compute_contours(Shape& s) {
     s.q_of.assign(npix, 0.0);
     const ContourFitOptions fit_options{kOptions.T, kOptions.linear};
     int base = 0;
-    for (auto& traced : trace_contours(s.crop)) {
+    auto contours = trace_contours(s.crop);
+    s.holes = int(contours.size()) - 1;
+    for (auto& traced : contours) {
         ContourFit fit = fit_closed_contour(contour_loop(traced, s.origin), fit_options);
         for (size_t i = 0; i < traced.pixels.size(); ++i) {
             const size_t k = size_t(traced.pixels[i].y) * s.crop.width + traced.pixels[i].x;
@@ -154,7 +157,7 @@ public:
             if (prepared_.level < kMedialAxis && level >= kMedialAxis)
                 s.medial_axis = integer_medial_axis(s.crop, s.feature, s.curve_of);
             if (prepared_.level < kThin && level >= kThin)
-                s.thin = thin_skeleton(s.crop, s.medial_axis, s.d2);
+                s.thin = thin_skeleton(s.crop, s.medial_axis, s.d2, s.holes);
             if (prepared_.level < kPruned && level >= kPruned) compute_pruned_chains(s);
         }
         prepared_.level = std::max(prepared_.level, level);
@@ -219,7 +222,7 @@ void bm_thinning(benchmark::State& state, size_t input) {
     Prepared& p = g_cache->get(input, kMedialAxis);
     for (auto _ : state) {
         for (auto& s : p.shapes) {
-            Mask thin = thin_skeleton(s.crop, s.medial_axis, s.d2);
+            Mask thin = thin_skeleton(s.crop, s.medial_axis, s.d2, s.holes);
             benchmark::DoNotOptimize(thin.data.data());
         }
     }
