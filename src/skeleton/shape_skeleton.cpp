@@ -81,32 +81,22 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
                 const Pixel first = a ? Pixel{wx, wy} : b ? Pixel{wx + 1, wy} : c ? Pixel{wx, wy + 1} : Pixel{wx + 1, wy + 1};
                 if (!(first == Pixel{x, y})) continue;
                 const int n = a + b + c + d;
-                if (n == 3) euler += 1;
-                if (n == 4) euler += 4 - 1;
+                if (n == 3) euler += 1;      // one triangle
+                if (n == 4) euler += 4 - 1;  // four triangles, less the full block
             }
     }
     s.cycles = s.components - int(euler);
 }
-}  // namespace
 
-ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOptions& o, int index) {
-    ShapeSkeleton s;
-    s.index = index;
-    s.origin = origin;
-    s.mask = std::move(shape_mask);
-    const Mask& crop = s.mask;
-    s.area = crop.count();
-    const int w = crop.width, h = crop.height;
-    const size_t npix = size_t(w) * h;
-    Stopwatch clock;
-
-    // 1. Contours and boundary curves with IDs.
-    std::vector<int32_t> curve_of(npix, -1);
-    std::vector<std::pair<int32_t, double>> q_entries;
-    ContourFitOptions fit_options{o.T, o.linear};
-    for (auto& traced : trace_contours(crop)) {
+// Step 1: every contour traced and fitted; boundary curves get their IDs, and
+// every traced pixel its curve (in `curve_of`, crop-indexed) and parameter.
+void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int32_t>& curve_of,
+                    std::vector<std::pair<int32_t, double>>& q_entries) {
+    const int w = s.mask.width;
+    const ContourFitOptions fit_options{o.T, o.linear};
+    for (auto& traced : trace_contours(s.mask)) {
         std::vector<Vec2> loop(traced.pixels.size());
-        for (size_t i = 0; i < loop.size(); ++i) loop[i] = shift(traced.pixels[i], origin).vec();
+        for (size_t i = 0; i < loop.size(); ++i) loop[i] = shift(traced.pixels[i], s.origin).vec();
         ContourFit fit = fit_closed_contour(loop, fit_options);
         Contour c;
         c.hole = traced.hole;
@@ -124,13 +114,53 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
         for (size_t i = 0; i < traced.pixels.size(); ++i) {
             const Pixel p = traced.pixels[i];
             const int id = base + fit.piece_of[i];
-            c.pixels.push_back({shift(p, origin), id, fit.t[i]});
+            c.pixels.push_back({shift(p, s.origin), id, fit.t[i]});
             curve_of[size_t(p.y) * w + p.x] = id;
             q_entries.push_back({p.y * w + p.x, fit.t[i]});
         }
         s.contours.push_back(std::move(c));
     }
     s.holes = int(s.contours.size()) - 1;
+}
+
+// The pruned skeleton's graph and pixels, in working-image coordinates, and
+// the end and branch point counts.
+void store_skeleton(ShapeSkeleton& s, const Mask& skel) {
+    SkeletonGraph g = build_skeleton_graph(skel);
+    for (auto& n : g.nodes) {
+        for (auto& p : n.pixels) p = shift(p, s.origin);
+        n.position = n.position + s.origin.vec();
+    }
+    for (auto& c : g.chains)
+        for (auto& p : c.pixels) p = shift(p, s.origin);
+    s.nodes = std::move(g.nodes);
+    s.chains = std::move(g.chains);
+    for (int y = 0; y < skel.height; ++y)
+        for (int x = 0; x < skel.width; ++x)
+            if (skel.at(x, y)) s.skeleton_pixels.push_back({x + s.origin.x, y + s.origin.y});
+    for (auto& n : s.nodes) {
+        if (n.chains.empty()) continue;
+        if (n.kind == NodeKind::end) ++s.end_points;
+        else ++s.branch_points;
+    }
+}
+}  // namespace
+
+ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOptions& o, int index) {
+    ShapeSkeleton s;
+    s.index = index;
+    s.origin = origin;
+    s.mask = std::move(shape_mask);
+    const Mask& crop = s.mask;
+    s.area = crop.count();
+    const int w = crop.width, h = crop.height;
+    const size_t npix = size_t(w) * h;
+    Stopwatch clock;
+
+    // 1. Contours and boundary curves with IDs.
+    std::vector<int32_t> curve_of(npix, -1);
+    std::vector<std::pair<int32_t, double>> q_entries;
+    fit_boundaries(s, o, curve_of, q_entries);
     s.times.contour_ms = clock.lap();
 
     // 2. Feature transform.
@@ -151,23 +181,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
 
     // 4-5. Graph and pruning.
     prune_branches(skel, d2, o.s);
-    SkeletonGraph g = build_skeleton_graph(skel);
-    for (auto& n : g.nodes) {
-        for (auto& p : n.pixels) p = shift(p, origin);
-        n.position = n.position + origin.vec();
-    }
-    for (auto& c : g.chains)
-        for (auto& p : c.pixels) p = shift(p, origin);
-    s.nodes = std::move(g.nodes);
-    s.chains = std::move(g.chains);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            if (skel.at(x, y)) s.skeleton_pixels.push_back({x + origin.x, y + origin.y});
-    for (auto& n : s.nodes) {
-        if (n.chains.empty()) continue;
-        if (n.kind == NodeKind::end) ++s.end_points;
-        else ++s.branch_points;
-    }
+    store_skeleton(s, skel);
     count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();
     s.reconstruction_error = reconstruction_error(crop, skel, d2);
