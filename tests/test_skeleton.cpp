@@ -285,6 +285,18 @@ TEST(Skeleton, AuthorsB) {
     EXPECT_LE(std::abs(s.branch_points - 4), 2);
     EXPECT_LT(s.reconstruction_error, 0.01);
     EXPECT_FALSE(s.curves.empty());
+    // Their points, measured on their skeleton image as (row, col): each has
+    // one of ours of the same kind close by.
+    auto near = [&](NodeKind kind, double row, double col, double tolerance) {
+        for (auto& n : s.nodes)
+            if (n.kind == kind && !n.chains.empty() && distance(n.position, Vec2{col, row}) <= tolerance)
+                return true;
+        return false;
+    };
+    for (auto [row, col] : {std::pair{126, 187}, {256, 189}, {257, 316}, {397, 187}})
+        EXPECT_TRUE(near(NodeKind::branch, row, col, 4.0)) << "branch point " << row << "," << col;
+    for (auto [row, col] : {std::pair{103, 118}, {419, 119}})
+        EXPECT_TRUE(near(NodeKind::end, row, col, 8.0)) << "end point " << row << "," << col;
 }
 
 TEST(Skeleton, TopologyOnSharedImages) {
