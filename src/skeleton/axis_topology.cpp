@@ -1,13 +1,40 @@
 #include "skeleton/axis_topology.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "raster/runs.hpp"
 
 namespace satinflow {
+namespace {
+
+constexpr size_t kMaxFragment = 16;   // pixels
+constexpr size_t kFragmentRatio = 10;  // the main axis is at least this much larger
+
+}  // namespace
 
 bool fill_axis_holes(const Mask& shape, int shape_holes, Mask& axis) {
+    // Tiny fragments apart from the main axis (a pixel or a few at a concave
+    // corner, where two boundary curves meet) are dropped: thinning the whole
+    // shape would only hang them on the skeleton as short branches.
+    {
+        Runs solid = runs_of(axis, true);
+        std::vector<uint32_t> parts = label_runs(solid, true);
+        std::vector<size_t> size(parts.size(), 0);
+        size_t largest = 0;
+        for (size_t i = 0; i < parts.size(); ++i) {
+            size[parts[i]] += size_t(solid.runs[i].x1 - solid.runs[i].x0 + 1);
+        }
+        for (size_t v : size) largest = std::max(largest, v);
+        for (size_t i = 0; i < parts.size(); ++i) {
+            const size_t n = size[parts[i]];
+            if (n > kMaxFragment || n * kFragmentRatio > largest) continue;
+            const Run& run = solid.runs[i];
+            uint8_t* row = axis.data.data() + size_t(run.y) * axis.width;
+            for (int x = run.x0; x <= run.x1; ++x) row[x] = 0;
+        }
+    }
     // The complement of the axis, 4-connected: its component holding the
     // crop's border is the outside; the others are the axis's holes.
     Runs gaps = runs_of(axis, false);
