@@ -12,9 +12,8 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     PruneStats st;
     const int w = skel.width;
     auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
-    GraphWorkspace workspace;
     while (true) {
-        SkeletonGraph g = build_skeleton_graph(skel, &workspace);
+        SkeletonGraph g = build_skeleton_graph(skel);
         // Candidate end branches per junction.
         std::vector<std::vector<int>> candidates(g.nodes.size());
         for (auto& c : g.chains) {

@@ -12,26 +12,30 @@ constexpr int kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 }  // namespace
 
-SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
+SkeletonGraph build_skeleton_graph(const Mask& s) {
     const int w = s.width, h = s.height;
     SkeletonGraph g;
-    GraphWorkspace local;
-    GraphWorkspace& ws = workspace ? *workspace : local;
-    const size_t n = size_t(w) * h;
-    if (ws.node_of.size() != n) {
-        ws.node_of.assign(n, -1);
-        ws.degree.assign(n, 0);
-        ws.visited.assign(n, 0);
-    }
-    std::vector<int>& node_of = ws.node_of;
-    std::vector<uint8_t>& degree = ws.degree;
-    std::vector<uint8_t>& visited = ws.visited;
+    // Skeleton pixels in raster order; per-pixel data is kept in arrays of
+    // their size, found through the row's range (rows hold few skeleton
+    // pixels), so nothing of the crop's size is allocated.
     std::vector<int> pixels;
-    for (int i = 0; i < w * h; ++i) {
-        if (!s.data[i]) continue;
-        pixels.push_back(i);
-        degree[i] = uint8_t(neighbour_count(neighbourhood(s, i % w, i / w)));
+    std::vector<size_t> row_begin(size_t(h) + 1, 0);
+    for (int y = 0; y < h; ++y) {
+        row_begin[y] = pixels.size();
+        const uint8_t* row = s.data.data() + size_t(y) * w;
+        for (int x = 0; x < w; ++x)
+            if (row[x]) pixels.push_back(y * w + x);
     }
+    row_begin[h] = pixels.size();
+    auto slot = [&](int i) {
+        const size_t y = size_t(i / w);
+        auto first = pixels.begin() + long(row_begin[y]), last = pixels.begin() + long(row_begin[y + 1]);
+        return size_t(std::lower_bound(first, last, i) - pixels.begin());
+    };
+    std::vector<int> node_slot(pixels.size(), -1);
+    std::vector<uint8_t> degree_slot(pixels.size(), 0), visited_slot(pixels.size(), 0);
+    for (size_t k = 0; k < pixels.size(); ++k)
+        degree_slot[k] = uint8_t(neighbour_count(neighbourhood(s, pixels[k] % w, pixels[k] / w)));
     auto for_neighbours = [&](int i, auto&& f) {
         int x = i % w, y = i / w;
         for (int k = 0; k < 8; ++k) {
@@ -45,31 +49,31 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
     // Junctions: 8-connected clusters of branch pixels, plus the non-end
     // pixels all of whose neighbours lie in one cluster.
     for (int i : pixels) {
-        if (degree[i] < 3 || node_of[i] >= 0) continue;
+        if (degree_slot[slot(i)] < 3 || node_slot[slot(i)] >= 0) continue;
         SkeletonNode n;
         n.id = int(g.nodes.size());
         n.kind = NodeKind::branch;
         std::vector<int> stack{i};
-        node_of[i] = n.id;
+        node_slot[slot(i)] = n.id;
         std::vector<int> members;
         while (!stack.empty()) {
             int j = stack.back();
             stack.pop_back();
             members.push_back(j);
             for_neighbours(j, [&](int q) {
-                if (degree[q] >= 3 && node_of[q] < 0) {
-                    node_of[q] = n.id;
+                if (degree_slot[slot(q)] >= 3 && node_slot[slot(q)] < 0) {
+                    node_slot[slot(q)] = n.id;
                     stack.push_back(q);
                 }
             });
         }
         for (size_t m = 0; m < members.size(); ++m) {
             for_neighbours(members[m], [&](int q) {
-                if (node_of[q] >= 0 || degree[q] < 2) return;  // an end pixel stays an end
+                if (node_slot[slot(q)] >= 0 || degree_slot[slot(q)] < 2) return;  // an end pixel stays an end
                 bool inside = true;
-                for_neighbours(q, [&](int r) { inside = inside && node_of[r] == n.id; });
+                for_neighbours(q, [&](int r) { inside = inside && node_slot[slot(r)] == n.id; });
                 if (inside) {
-                    node_of[q] = n.id;
+                    node_slot[slot(q)] = n.id;
                     members.push_back(q);
                 }
             });
@@ -79,12 +83,12 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
         g.nodes.push_back(std::move(n));
     }
     for (int i : pixels) {
-        if (degree[i] > 1 || node_of[i] >= 0) continue;
+        if (degree_slot[slot(i)] > 1 || node_slot[slot(i)] >= 0) continue;
         SkeletonNode n;
         n.id = int(g.nodes.size());
         n.kind = NodeKind::end;
         n.pixels.push_back({i % w, i / w});
-        node_of[i] = n.id;
+        node_slot[slot(i)] = n.id;
         g.nodes.push_back(std::move(n));
     }
     for (auto& n : g.nodes) {
@@ -107,7 +111,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
         }
         g.nodes = std::move(sorted);
         for (int i : pixels)
-            if (node_of[i] >= 0) node_of[i] = new_id[node_of[i]];
+            if (node_slot[slot(i)] >= 0) node_slot[slot(i)] = new_id[node_slot[slot(i)]];
     }
 
     // Chains from every node, each walked once.
@@ -128,62 +132,56 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
         for (auto& np : node.pixels) {
             const int a = np.y * w + np.x;
             std::vector<int> starts;
-            for_neighbours(a, [&](int q) { if (node_of[q] != from) starts.push_back(q); });
+            for_neighbours(a, [&](int q) { if (node_slot[slot(q)] != from) starts.push_back(q); });
             for (int q : starts) {
-                if (node_of[q] >= 0) {
+                if (node_slot[slot(q)] >= 0) {
                     // Two nodes side by side: one chain, made from the lower id.
-                    if (from < node_of[q]) add_chain({a, q}, from, node_of[q]);
+                    if (from < node_slot[slot(q)]) add_chain({a, q}, from, node_slot[slot(q)]);
                     continue;
                 }
-                if (visited[q]) continue;
+                if (visited_slot[slot(q)]) continue;
                 std::vector<int> chain{a, q};
-                visited[q] = 1;
+                visited_slot[slot(q)] = 1;
                 int prev = a, cur = q;
-                while (node_of[cur] < 0) {
+                while (node_slot[slot(cur)] < 0) {
                     int next = -1;
                     for_neighbours(cur, [&](int r) {
-                        if (next < 0 && r != prev && !visited[r] && node_of[r] != from) next = r;
+                        if (next < 0 && r != prev && !visited_slot[slot(r)] && node_slot[slot(r)] != from) next = r;
                     });
                     if (next < 0) {
                         // Back to the start node, or into an already walked pixel.
                         for_neighbours(cur, [&](int r) {
-                            if (next < 0 && r != prev && node_of[r] >= 0) next = r;
+                            if (next < 0 && r != prev && node_slot[slot(r)] >= 0) next = r;
                         });
                     }
                     if (next < 0) break;
-                    if (node_of[next] < 0) visited[next] = 1;
+                    if (node_slot[slot(next)] < 0) visited_slot[slot(next)] = 1;
                     chain.push_back(next);
                     prev = cur;
                     cur = next;
                 }
-                if (node_of[cur] >= 0) add_chain(std::move(chain), from, node_of[cur]);
+                if (node_slot[slot(cur)] >= 0) add_chain(std::move(chain), from, node_slot[slot(cur)]);
             }
         }
     }
     // Pure loops: what is left.
     for (int i : pixels) {
-        if (visited[i] || node_of[i] >= 0) continue;
+        if (visited_slot[slot(i)] || node_slot[slot(i)] >= 0) continue;
         std::vector<int> loop{i};
-        visited[i] = 1;
+        visited_slot[slot(i)] = 1;
         int prev = -1, cur = i;
         while (true) {
             int next = -1;
             for_neighbours(cur, [&](int r) {
-                if (next < 0 && r != prev && !visited[r]) next = r;
+                if (next < 0 && r != prev && !visited_slot[slot(r)]) next = r;
             });
             if (next < 0) break;
-            visited[next] = 1;
+            visited_slot[slot(next)] = 1;
             loop.push_back(next);
             prev = cur;
             cur = next;
         }
         add_chain(std::move(loop), -1, -1);
-    }
-    // Leave the workspace clean: only skeleton pixels were written.
-    for (int i : pixels) {
-        node_of[i] = -1;
-        degree[i] = 0;
-        visited[i] = 0;
     }
     return g;
 }

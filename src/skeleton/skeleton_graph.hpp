@@ -16,15 +16,8 @@ struct SkeletonGraph {
     std::vector<SkeletonChain> chains;
 };
 
-// Per-pixel scratch arrays, kept between calls on rasters of one size (the
-// pruning sweeps) so they are allocated once; left clean after every call.
-struct GraphWorkspace {
-    std::vector<int> node_of;
-    std::vector<uint8_t> degree, visited;
-};
-
 // `skeleton` must be thin (as made by thin_skeleton). An isolated pixel is an
 // end node without chains.
-SkeletonGraph build_skeleton_graph(const Mask& skeleton, GraphWorkspace* workspace = nullptr);
+SkeletonGraph build_skeleton_graph(const Mask& skeleton);
 
 }  // namespace satinflow
