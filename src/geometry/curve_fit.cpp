@@ -41,6 +41,9 @@ FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
     f.t = chord_parameters(pts);
     f.bezier = fit_cubic(pts, f.t);
     f.param_error = parametric_error(f.bezier, pts, f.t);
+    // Reparameterising helps a near miss only: a fit several times worse than
+    // the target will be split anyway (Schneider's rule of thumb: 4x).
+    if (f.param_error > 4 * target) return f;
     std::vector<double> t2;
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
         t2 = f.t;

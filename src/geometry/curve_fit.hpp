@@ -21,7 +21,8 @@ struct FittedCurve {
 };
 
 // `linear`: the straight segment between the end points. Reparameterises
-// (at most 3 times) only while the error is above `target`.
+// (at most 3 times) only while the error is above `target`, and not at all
+// when the first fit misses it by more than four times.
 FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target);
 
 struct Violation {
