@@ -8,12 +8,15 @@
 
 namespace satinflow {
 
-PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, double s) {
+PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, double s,
+                          GraphWorkspace* workspace) {
     PruneStats st;
     const int w = skel.width;
     auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
+    GraphWorkspace local;
+    GraphWorkspace* ws = workspace ? workspace : &local;
     while (true) {
-        SkeletonGraph g = build_skeleton_graph(skel);
+        SkeletonGraph g = build_skeleton_graph(skel, ws);
         // Candidate end branches per junction.
         std::vector<std::vector<int>> candidates(g.nodes.size());
         for (auto& c : g.chains) {
@@ -32,6 +35,17 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
             if (distance(ep.vec(), bp.vec()) <= s * r) candidates[junction].push_back(c.id);
         }
         int removed = 0;
+        // Pixels whose neighbourhood changed: around the removed pixels and
+        // the junctions that lost a branch. Only they can stop being thin.
+        std::vector<int32_t> touched;
+        auto touch = [&](Pixel q) {
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int x = q.x + dx, y = q.y + dy;
+                    if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
+                        touched.push_back(y * w + x);
+                }
+        };
         for (size_t j = 0; j < g.nodes.size(); ++j) {
             auto& cand = candidates[j];
             if (cand.empty()) continue;
@@ -47,12 +61,16 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
                 });
                 cand.erase(cand.begin(), cand.begin() + std::min<size_t>(2, cand.size()));
             }
+            if (!cand.empty())
+                for (auto& q : g.nodes[j].pixels) touch(q);
             for (int cid : cand) {
                 const auto& c = g.chains[cid];
                 for (auto& p : c.pixels) {
                     bool in_junction = false;
                     for (auto& q : g.nodes[j].pixels) in_junction = in_junction || q == p;
-                    if (!in_junction) skel.at(p.x, p.y) = 0;
+                    if (in_junction) continue;
+                    skel.at(p.x, p.y) = 0;
+                    touch(p);
                 }
                 ++removed;
             }
@@ -60,7 +78,7 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
         ++st.sweeps;
         if (removed == 0) break;
         st.branches_removed += removed;
-        thin_to_one_pixel(skel);
+        thin_to_one_pixel(skel, std::move(touched));
     }
     return st;
 }

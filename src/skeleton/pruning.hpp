@@ -20,6 +20,10 @@ struct PruneStats {
 };
 
 // `skeleton` is thin; `distance2` the squared distance to the background.
-PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2, double s);
+struct GraphWorkspace;
+
+// `workspace` (optional) is reused by the graph builds of the sweeps.
+PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
+                          GraphWorkspace* workspace = nullptr);
 
 }  // namespace satinflow

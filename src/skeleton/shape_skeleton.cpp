@@ -125,8 +125,8 @@ void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int3
 
 // The pruned skeleton's graph and pixels, in working-image coordinates, and
 // the end and branch point counts.
-void store_skeleton(ShapeSkeleton& s, const Mask& skel) {
-    SkeletonGraph g = build_skeleton_graph(skel);
+void store_skeleton(ShapeSkeleton& s, const Mask& skel, GraphWorkspace& workspace) {
+    SkeletonGraph g = build_skeleton_graph(skel, &workspace);
     for (auto& n : g.nodes) {
         for (auto& p : n.pixels) p = shift(p, s.origin);
         n.position = n.position + s.origin.vec();
@@ -180,8 +180,9 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     s.times.thinning_ms = clock.lap();
 
     // 4-5. Graph and pruning.
-    prune_branches(skel, d2, o.s);
-    store_skeleton(s, skel);
+    GraphWorkspace graph_workspace;
+    prune_branches(skel, d2, o.s, &graph_workspace);
+    store_skeleton(s, skel, graph_workspace);
     count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();
     s.reconstruction_error = reconstruction_error(crop, skel, d2);

@@ -12,26 +12,24 @@ constexpr int kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 }  // namespace
 
-SkeletonGraph build_skeleton_graph(const Mask& s) {
+SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
     const int w = s.width, h = s.height;
     SkeletonGraph g;
     // Skeleton pixels in raster order; per-pixel data is kept in arrays of
-    // their size, found through the row's range (rows hold few skeleton
-    // pixels), so nothing of the crop's size is allocated.
+    // their size, found through the workspace's index.
+    GraphWorkspace local;
+    GraphWorkspace& ws = workspace ? *workspace : local;
+    if (ws.slot_of.size() != size_t(w) * h) ws.slot_of.assign(size_t(w) * h, -1);
     std::vector<int> pixels;
-    std::vector<size_t> row_begin(size_t(h) + 1, 0);
     for (int y = 0; y < h; ++y) {
-        row_begin[y] = pixels.size();
         const uint8_t* row = s.data.data() + size_t(y) * w;
         for (int x = 0; x < w; ++x)
-            if (row[x]) pixels.push_back(y * w + x);
+            if (row[x]) {
+                ws.slot_of[size_t(y) * w + x] = int32_t(pixels.size());
+                pixels.push_back(y * w + x);
+            }
     }
-    row_begin[h] = pixels.size();
-    auto slot = [&](int i) {
-        const size_t y = size_t(i / w);
-        auto first = pixels.begin() + long(row_begin[y]), last = pixels.begin() + long(row_begin[y + 1]);
-        return size_t(std::lower_bound(first, last, i) - pixels.begin());
-    };
+    auto slot = [&](int i) { return size_t(ws.slot_of[i]); };
     std::vector<int> node_slot(pixels.size(), -1);
     std::vector<uint8_t> degree_slot(pixels.size(), 0), visited_slot(pixels.size(), 0);
     for (size_t k = 0; k < pixels.size(); ++k)
@@ -183,6 +181,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s) {
         }
         add_chain(std::move(loop), -1, -1);
     }
+    for (int i : pixels) ws.slot_of[i] = -1;
     return g;
 }
 

@@ -3,6 +3,7 @@
 // pixel chains between them and pure loops. Positions are crop pixels.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "satinflow/geometry.hpp"
@@ -16,8 +17,15 @@ struct SkeletonGraph {
     std::vector<SkeletonChain> chains;
 };
 
+// A crop-sized index from pixels to skeleton pixels, kept between the builds
+// of one shape (the pruning sweeps and the final graph) so that it is
+// allocated once; every build leaves it clean (all -1).
+struct GraphWorkspace {
+    std::vector<int32_t> slot_of;
+};
+
 // `skeleton` must be thin (as made by thin_skeleton). An isolated pixel is an
 // end node without chains.
-SkeletonGraph build_skeleton_graph(const Mask& skeleton);
+SkeletonGraph build_skeleton_graph(const Mask& skeleton, GraphWorkspace* workspace = nullptr);
 
 }  // namespace satinflow

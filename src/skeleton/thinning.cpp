@@ -84,17 +84,27 @@ bool is_simple(uint8_t code) { return kSimple[code] != 0; }
 int neighbour_count(uint8_t code) { return kCount[code]; }
 
 void thin_to_one_pixel(Mask& k) {
+    std::vector<int32_t> all;
+    for (int i = 0; i < k.width * k.height; ++i)
+        if (k.data[i]) all.push_back(i);
+    thin_to_one_pixel(k, std::move(all));
+}
+
+void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) {
     const int w = k.width, h = k.height;
     // Directional passes (north, south, east, west borders in turn) that
     // remove simple pixels with two or more neighbours, until stable. One side
     // at a time, so a two-pixel-wide line loses one side and not its end.
-    std::vector<int32_t> live;
-    for (int i = 0; i < w * h; ++i)
-        if (k.data[i]) live.push_back(i);
+    // Only the given pixels are looked at, and the neighbours of removed
+    // ones in the next round.
+    std::sort(live.begin(), live.end());
+    live.erase(std::unique(live.begin(), live.end()), live.end());
     const int side[4] = {2, 6, 0, 4};  // N, S, E, W neighbour bits
+    std::vector<int32_t> woken;
     bool changed = true;
     while (changed) {
         changed = false;
+        woken.clear();
         for (int pass = 0; pass < 4; ++pass) {
             for (auto i : live) {
                 if (!k.data[i]) continue;
@@ -104,6 +114,11 @@ void thin_to_one_pixel(Mask& k) {
                 if (popcount8(c) < 2 || !kSimple[c]) continue;
                 k.data[i] = 0;
                 changed = true;
+                for (int d = 0; d < 8; ++d) {
+                    int nx = x + kDx[d], ny = y + kDy[d];
+                    if (nx >= 0 && ny >= 0 && nx < w && ny < h && k.data[size_t(ny) * w + nx])
+                        woken.push_back(ny * w + nx);
+                }
             }
         }
         if (changed) {
@@ -111,6 +126,9 @@ void thin_to_one_pixel(Mask& k) {
             for (auto i : live)
                 if (k.data[i]) live[n++] = i;
             live.resize(n);
+            live.insert(live.end(), woken.begin(), woken.end());
+            std::sort(live.begin(), live.end());
+            live.erase(std::unique(live.begin(), live.end()), live.end());
         }
     }
 }
