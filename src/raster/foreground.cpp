@@ -136,7 +136,16 @@ void for_each_weight(const Image& image, const ForegroundOptions& options, Emit&
         double max_distance2 = 0.0;
         for (size_t i = 0; i < n; ++i) max_distance2 = std::max(max_distance2, distance2(i));
         const double inv_max = max_distance2 > 0.0 ? 1.0 / std::sqrt(max_distance2) : 0.0;
-        for (size_t i = 0; i < n; ++i) emit(i, float(std::min(1.0, std::sqrt(distance2(i)) * inv_max)));
+        auto weight = [&](double d2) { return float(std::min(1.0, std::sqrt(d2) * inv_max)); };
+        if (colour == 1 && n > 65536) {
+            // Grey: the weight depends on the sample alone; a table of the
+            // same expression gives the same floats for far less work.
+            std::vector<float> table(65536);
+            for (int v = 0; v < 65536; ++v) table[v] = weight((v - border[0]) * (v - border[0]));
+            for (size_t i = 0; i < n; ++i) emit(i, table[samples[i * channels]]);
+        } else {
+            for (size_t i = 0; i < n; ++i) emit(i, weight(distance2(i)));
+        }
     }
 }
 
