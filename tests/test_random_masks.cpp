@@ -334,20 +334,6 @@ std::string rows_of(const Mask& m) {
     return out;
 }
 
-// White shape on a black border (the border-colour rule picks the shape), as
-// in test_skeleton.cpp: the mask's pixel (0, 0) is working pixel (1, 1).
-Image padded_image(const Mask& m) {
-    Image img;
-    img.width = m.width + 2;
-    img.height = m.height + 2;
-    img.channels = 1;
-    img.samples.assign(size_t(img.width) * img.height, 0);
-    for (int y = 0; y < m.height; ++y)
-        for (int x = 0; x < m.width; ++x)
-            img.samples[size_t(y + 1) * img.width + x + 1] = m.at(x, y) ? 65535 : 0;
-    return img;
-}
-
 // Grey + alpha with alpha = the mask, not padded: shapes really touch the
 // image border. (Only for masks with both values: a constant alpha is
 // ignored.)

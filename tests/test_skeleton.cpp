@@ -87,26 +87,7 @@ PipelineOptions default_options() {
 }
 
 SkeletonResult skeleton_of(const Mask& m, const PipelineOptions& o = default_options()) {
-    Image img;
-    img.width = m.width;
-    img.height = m.height;
-    img.channels = 1;
-    img.samples.resize(m.data.size());
-    for (size_t i = 0; i < m.data.size(); ++i) img.samples[i] = m.data[i] ? 65535 : 0;
-    // White shape on a black border: the border-colour rule picks the shape.
-    ForegroundOptions fg;
-    PipelineOptions oo = o;
-    oo.foreground = fg;
-    // An all-shape border would be read as background: pad with black.
-    Image padded;
-    padded.width = img.width + 2;
-    padded.height = img.height + 2;
-    padded.channels = 1;
-    padded.samples.assign(size_t(padded.width) * padded.height, 0);
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x)
-            padded.samples[size_t(y + 1) * padded.width + x + 1] = img.samples[size_t(y) * img.width + x];
-    return skeletonize_image(padded, oo);
+    return skeletonize_image(padded_image(m), o);
 }
 
 // Every shape keeps its topology: one skeleton component, cycles = holes.

@@ -116,6 +116,21 @@ inline Mask random_mask(int w, int h, double density, unsigned seed) {
     return m;
 }
 
+// A grey image of the mask, white shape on a one-pixel black border (the
+// border-colour rule then picks the shape): mask pixel (0, 0) is image pixel
+// (1, 1).
+inline Image padded_image(const Mask& m) {
+    Image img;
+    img.width = m.width + 2;
+    img.height = m.height + 2;
+    img.channels = 1;
+    img.samples.assign(size_t(img.width) * img.height, 0);
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x)
+            img.samples[size_t(y + 1) * img.width + x + 1] = m.at(x, y) ? 65535 : 0;
+    return img;
+}
+
 // Font files of Debian's fonts-liberation (or fonts-liberation2).
 inline std::string liberation_font(const std::string& file) {
     for (const char* dir : {"/usr/share/fonts/truetype/liberation/", "/usr/share/fonts/truetype/liberation2/"}) {
