@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 #include "geometry/bezier_nearest.hpp"
 #include "geometry/curve_fit.hpp"
@@ -104,6 +106,9 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
         knots.push_back(s.a);
     }
     // Merge: remove a knot while the merged piece still fits, until stable.
+    // A merged span that did not fit is not tried again in a later pass (its
+    // knots are the same, so is its fit).
+    std::unordered_set<uint64_t> misfits;
     bool changed = true;
     while (changed && knots.size() > 2) {
         changed = false;
@@ -111,8 +116,12 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             size_t prev = (i + knots.size() - 1) % knots.size(), next = (i + 1) % knots.size();
             int a = knots[prev], b = knots[next];
             if (b <= a) b += n;
+            const uint64_t key = uint64_t(uint32_t(a)) << 32 | uint32_t(b);
+            if (misfits.count(key)) continue;
             fitter.fit({a, b});
-            if (fitter.fits()) {
+            if (!fitter.fits()) {
+                misfits.insert(key);
+            } else {
                 knots.erase(knots.begin() + long(i));
                 changed = true;
                 --i;
