@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     CLI::App app{"satinflow: automatic satin-stitch embroidery digitizing"};
     app.set_version_flag("--version", std::string(SATINFLOW_VERSION));
     app.require_subcommand(1);
+    app.footer("Exit codes: 0 success, 1 internal failure, 2 bad input or options, 3 an output could not be written.");
 
     PipelineOptions opt;
     std::string input, out_dir = ".";
