@@ -73,7 +73,6 @@ struct Shape {
     Mask crop;
     Pixel origin;
     std::vector<int32_t> curve_of;
-    std::vector<double> q_of;
     std::vector<int32_t> feature;
     int holes = 0;
     Distance2 d2;
@@ -98,12 +97,11 @@ std::vector<Vec2> contour_loop(const TracedContour& traced, Pixel origin) {
     return loop;
 }
 
-// Stage 1 as in shape_skeleton.cpp: the boundary-curve ID and parameter of
-// every traced boundary pixel.
+// Stage 1 as in shape_skeleton.cpp: the boundary-curve ID of every traced
+// boundary pixel.
 void compute_contours(Shape& s) {
     const size_t npix = s.crop.data.size();
     s.curve_of.assign(npix, -1);
-    s.q_of.assign(npix, 0.0);
     const ContourFitOptions fit_options{kOptions.T, kOptions.linear};
     int base = 0;
     auto contours = trace_contours(s.crop);
@@ -113,7 +111,6 @@ void compute_contours(Shape& s) {
         for (size_t i = 0; i < traced.pixels.size(); ++i) {
             const size_t k = size_t(traced.pixels[i].y) * s.crop.width + traced.pixels[i].x;
             s.curve_of[k] = base + fit.piece_of[i];
-            s.q_of[k] = fit.t[i];
         }
         base += int(fit.pieces.size());
     }

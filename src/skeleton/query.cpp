@@ -106,7 +106,7 @@ PointQuery ShapeQuery::at(Vec2 p) const {
     q.boundary = nearest_boundary(p);
     q.skeleton = nearest_skeleton(p);
     q.chain = nearest_chain_pixel(p);
-    if (q.chain.distance >= 0 && !impl_->shape->skeleton_pixels.empty()) {
+    if (q.chain.chain >= 0) {
         auto it = impl_->sample_of.find(impl_->shape->local_index(q.chain.pixel));
         if (it != impl_->sample_of.end()) {
             const auto& ms = impl_->shape->mapping[it->second.first][it->second.second];
