@@ -297,9 +297,9 @@ std::vector<LocalMin> sampled_minima(const Bezier& c, Vec2 q, int kSamples = 200
     return minima;
 }
 
-// Checks nearest_point against the sampled minima.
-void check_nearest(const Bezier& c, Vec2 q, const char* kind, int trial, int samples = 20001) {
-    const NearestPoint np = nearest_point(c, q);
+// Checks a nearest point of q on c against the sampled minima.
+void check_nearest(const NearestPoint& np, const Bezier& c, Vec2 q, const char* kind, int trial,
+                   int samples = 20001) {
     const std::vector<LocalMin> minima = sampled_minima(c, q, samples);
     ASSERT_FALSE(minima.empty());
     double ref = minima[0].d2;
@@ -404,8 +404,31 @@ TEST(NearestPoint, AgreesWithDenseSampling) {
                 q = (c.p[0] + c.p[1] + c.p[2] + c.p[3]) * 0.25 + random_point(rng, -0.01 * s, 0.01 * s);
                 break;
         }
-        check_nearest(c, q, kind, trial);
+        check_nearest(nearest_point(c, q), c, q, kind, trial);
         if (HasFatalFailure()) return;
+        // From any first guess, Newton's shortcut finds the same minimum.
+        check_nearest(nearest_point_near(c, q, uniform(rng, -0.2, 1.2)), c, q, kind, trial);
+        if (HasFatalFailure()) return;
+    }
+}
+
+TEST(NearestPoint, NewtonFromAFittedGuessIsExact) {
+    // The contour's case: pixels within a few pixels of a gently bent curve,
+    // the first guess their chord-length parameter. The certificate (one
+    // sign change of the quintic's coefficients) holds for most of them, and
+    // whether it holds or not, the answer equals the full root search.
+    std::mt19937 rng(2718);
+    int certified = 0, total = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const Vec2 a = random_point(rng, -50, 50), b = a + random_point(rng, -40, 40);
+        const Vec2 bend = random_point(rng, -8, 8);
+        const Bezier c{{a, a + (b - a) / 3.0 + bend, a + (b - a) * (2.0 / 3.0) + bend, b}};
+        const double t0 = uniform(rng, 0.0, 1.0);
+        const Vec2 n = random_point(rng, -3, 3);
+        const Vec2 q = c.eval(std::clamp(t0 + uniform(rng, -0.05, 0.05), 0.0, 1.0)) + n;
+        const NearestPoint full = nearest_point(c, q), near = nearest_point_near(c, q, t0);
+        EXPECT_NEAR(std::sqrt(near.distance2), std::sqrt(full.distance2), 1e-9) << "trial " << trial;
+        EXPECT_EQ(near.point, c.eval(near.t));
     }
 }
 
@@ -460,7 +483,7 @@ TEST(NearestPoint, RootsAtSubdivisionPoints) {
                 break;
             }
         }
-        check_nearest(c, q, kind, trial, 2001);
+        check_nearest(nearest_point(c, q), c, q, kind, trial, 2001);
         if (HasFatalFailure()) return;
     }
 }

@@ -136,11 +136,12 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
         ContourPiece p;
         p.first = a;
         p.count = b - a;
-        p.bezier = fitter.fit({a, b}).bezier;
+        const FittedCurve& f = fitter.fit({a, b});
+        p.bezier = f.bezier;
         const int id = int(out.pieces.size());
         for (int j = a; j < b; ++j) {
             out.piece_of[j % n] = id;
-            out.t[j % n] = j == a ? 0.0 : nearest_point(p.bezier, loop[j % n]).t;
+            out.t[j % n] = j == a ? 0.0 : nearest_point_near(p.bezier, loop[j % n], f.t[j - a]).t;
         }
         out.pieces.push_back(p);
     }

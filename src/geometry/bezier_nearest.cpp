@@ -7,6 +7,7 @@
 // fixed-size arrays on the stack, and candidates are compared as they come.
 #include "geometry/bezier_nearest.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -227,9 +228,11 @@ std::vector<double> bernstein_roots(const std::vector<double>& coef) {
     return roots.t;
 }
 
-NearestPoint nearest_point(const Bezier& c, Vec2 q) {
-    // f(t) = (C(t) - q) . C'(t) = sum_i sum_j dot(c_i, d_j) B_i^3 B_j^2, and
-    // B_i^3 B_j^2 = C(3,i) C(2,j) / C(5,i+j) B_{i+j}^5.
+namespace {
+
+// Bernstein coefficients of f(t) = (C(t) - q) . C'(t), degree 5:
+// sum_i sum_j dot(c_i, d_j) B_i^3 B_j^2, and B_i^3 B_j^2 = C(3,i) C(2,j) / C(5,i+j) B_{i+j}^5.
+std::array<double, 6> nearest_condition(const Bezier& c, Vec2 q) {
     const Vec2 ci[4] = {c.p[0] - q, c.p[1] - q, c.p[2] - q, c.p[3] - q};
     const Vec2 dj[3] = {(c.p[1] - c.p[0]) * 3.0, (c.p[2] - c.p[1]) * 3.0, (c.p[3] - c.p[2]) * 3.0};
     constexpr double kBinom3[4] = {1, 3, 3, 1};
@@ -240,7 +243,13 @@ NearestPoint nearest_point(const Bezier& c, Vec2 q) {
         for (int j = 0; j < 3; ++j) coef[i + j] += dot(ci[i], dj[j]) * (kBinom3[i] * kBinom2[j]);
     }
     for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
+    return coef;
+}
 
+}  // namespace
+
+NearestPoint nearest_point(const Bezier& c, Vec2 q) {
+    const std::array<double, 6> coef = nearest_condition(c, q);
     // The best of t = 0, the roots (visited in ascending order) and t = 1;
     // strict comparison, so ties keep the smaller t.
     struct Best {
@@ -256,6 +265,36 @@ NearestPoint nearest_point(const Bezier& c, Vec2 q) {
     RootSolver<5, Best>(coef.data(), 5, nullptr, best).run();
     best.push(1.0);
     return best.result;
+}
+
+NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
+    const std::array<double, 6> coef = nearest_condition(c, q);
+    // The variation-diminishing property: f has at most as many roots in
+    // [0, 1] as its Bernstein coefficients have sign changes. With a single
+    // change from - to +, f has exactly one root there and it is the unique
+    // minimum of |C(t) - q|, both ends included; otherwise solve in full.
+    if (!(coef[0] < 0 && coef[5] > 0)) return nearest_point(c, q);
+    int changes = 0;
+    for (int k = 1; k < 6; ++k)
+        if ((coef[k] > 0) != (coef[k - 1] > 0) || coef[k] == 0) ++changes;
+    if (changes != 1) return nearest_point(c, q);
+    // Newton's method kept inside the bracket [lo, hi] with f(lo) < 0 < f(hi),
+    // bisecting whenever a step leaves it.
+    double lo = 0.0, hi = 1.0, t = std::clamp(t0, 0.0, 1.0);
+    for (int iter = 0; iter < 60; ++iter) {
+        const Vec2 d = c.eval(t) - q, d1 = c.derivative(t), d2 = c.second_derivative(t);
+        const double f = dot(d, d1), df = dot(d1, d1) + dot(d, d2);
+        if (f < 0) lo = t;
+        else if (f > 0) hi = t;
+        else break;
+        double next = df > 0 ? t - f / df : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        const bool done = std::abs(next - t) < 1e-13 || hi - lo < 1e-13;
+        t = next;
+        if (done) break;
+    }
+    const Vec2 p = c.eval(t);
+    return NearestPoint{t, p, norm2(p - q)};
 }
 
 }  // namespace satinflow

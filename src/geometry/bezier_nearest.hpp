@@ -18,6 +18,12 @@ struct NearestPoint {
 
 NearestPoint nearest_point(const Bezier& c, Vec2 q);
 
+// The nearest point by Newton's method on [C(t) - Q] . C'(t) from a close
+// first guess t0 (a fitted parameter); falls back to nearest_point when the
+// iteration does not settle on an interior minimum quickly or when an end of
+// the curve is nearer.
+NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0);
+
 // Roots in [0, 1] of the polynomial with Bernstein coefficients `coef`
 // (degree = coef.size() - 1), ascending.
 std::vector<double> bernstein_roots(const std::vector<double>& coef);

@@ -42,7 +42,7 @@ Violation worst_violation(const FittedCurve& f, std::span<const Vec2> pts, Toler
     for (size_t i = 1; i + 1 < pts.size(); ++i) {
         const double tol = tolerance(i);
         if (norm2(pts[i] - f.bezier.eval(f.t[i])) <= tol * tol) continue;
-        const double d = std::sqrt(nearest_point(f.bezier, pts[i]).distance2);
+        const double d = std::sqrt(nearest_point_near(f.bezier, pts[i], f.t[i]).distance2);
         if (d > tol && d > v.distance) {
             v.distance = d;
             v.index = int(i);

@@ -56,7 +56,7 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
             // A pixel's t is its nearest-point parameter, kept nondecreasing
             // along the chain (pixel staircases can step back a little).
             for (int i = 0; i < int(pts.size()); ++i) {
-                double t = i == 0 ? 0.0 : i + 1 == int(pts.size()) ? 1.0 : nearest_point(c, pts[i]).t;
+                double t = i == 0 ? 0.0 : i + 1 == int(pts.size()) ? 1.0 : nearest_point_near(c, pts[i], f.t[i]).t;
                 if (i > 0) t = std::max(t, sc.t.back());
                 sc.t.push_back(t);
                 sc.radius.push_back(radius.at(chain.pixels[(a + i) % n]));
