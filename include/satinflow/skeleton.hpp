@@ -117,6 +117,10 @@ struct SkeletonOptions {
     double s = 1.2;          // pruning scale of Eq. 3.5
     double vector_T = -1.0;  // skeleton fit threshold (Eq. 3.6); < 0: same as T
     bool mapping = true;     // compute the boundary-skeleton mapping
+    // Extra pruning of square ends (thesis 4.3.1) with this scale of Eq. 3.5
+    // after the pruning; 0: none. The design pipeline uses sqrt(2).
+    double square_end_s = 0.0;
+    bool operator==(const SkeletonOptions&) const = default;
 };
 
 struct ShapeSkeleton {
