@@ -414,11 +414,9 @@ TEST(NearestPoint, AgreesWithDenseSampling) {
 
 TEST(NearestPoint, NewtonFromAFittedGuessIsExact) {
     // The contour's case: pixels within a few pixels of a gently bent curve,
-    // the first guess their chord-length parameter. The certificate (one
-    // sign change of the quintic's coefficients) holds for most of them, and
-    // whether it holds or not, the answer equals the full root search.
+    // the first guess near their parameter: whether the one-root
+    // certificate holds or not, the answer equals the full root search.
     std::mt19937 rng(2718);
-    int certified = 0, total = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         const Vec2 a = random_point(rng, -50, 50), b = a + random_point(rng, -40, 40);
         const Vec2 bend = random_point(rng, -8, 8);

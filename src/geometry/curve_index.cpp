@@ -121,6 +121,28 @@ CurveHit CurveIndex::nearest(Vec2 q) const {
     return best;
 }
 
+std::vector<int> CurveIndex::near(Vec2 q, double radius) const {
+    std::vector<int> out;
+    if (nodes_.empty()) return out;
+    const double r2 = radius * radius;
+    std::array<int, 64> stack;
+    int size = 0;
+    stack[size++] = 0;
+    while (size > 0) {
+        const Node& node = nodes_[stack[--size]];
+        if (node.box.distance2(q) > r2) continue;
+        if (node.left < 0) {
+            for (int i = node.begin; i < node.end; ++i)
+                if (boxes_[order_[i]].distance2(q) <= r2) out.push_back(order_[i]);
+            continue;
+        }
+        stack[size++] = node.right;
+        stack[size++] = node.left;
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 CurveHit nearest_curve_brute_force(const std::vector<Bezier>& curves, Vec2 q) {
     CurveHit best;
     double best_d2 = std::numeric_limits<double>::infinity();

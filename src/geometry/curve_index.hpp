@@ -22,6 +22,9 @@ public:
 
     // The curve nearest to q (ties: lowest index). curve = -1 when empty.
     CurveHit nearest(Vec2 q) const;
+    // Indices of the curves whose control-polygon box comes within `radius`
+    // of q (a superset of the curves that do), ascending.
+    std::vector<int> near(Vec2 q, double radius) const;
     const std::vector<Bezier>& curves() const { return curves_; }
 
 private:

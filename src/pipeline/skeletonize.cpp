@@ -2,10 +2,7 @@
 // resample to the working resolution, split into shapes, and skeletonize the
 // shapes in parallel (results in a fixed order, so output never depends on
 // the thread count).
-#include <atomic>
 #include <chrono>
-#include <exception>
-#include <thread>
 
 #include "raster/components.hpp"
 #include "raster/foreground.hpp"
@@ -13,6 +10,7 @@
 #include "raster/resample.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
+#include "util/parallel.hpp"
 
 namespace satinflow {
 namespace {
@@ -51,30 +49,9 @@ SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
     r.components_ms = ms_since(t);
 
     r.shapes.resize(crops.size());
-    int threads = o.threads > 0 ? o.threads : int(std::thread::hardware_concurrency());
-    threads = std::max(1, std::min<int>(threads, int(crops.size())));
-    std::atomic<size_t> next{0};
-    std::exception_ptr failure;
-    std::atomic<bool> failed{false};
-    auto work = [&] {
-        while (!failed) {
-            size_t i = next++;
-            if (i >= crops.size()) return;
-            try {
-                r.shapes[i] = skeletonize_shape(std::move(crops[i].mask), crops[i].origin, o.skeleton, int(i));
-            } catch (...) {
-                if (!failed.exchange(true)) failure = std::current_exception();
-            }
-        }
-    };
-    if (threads == 1) {
-        work();
-    } else {
-        std::vector<std::thread> pool;
-        for (int k = 0; k < threads; ++k) pool.emplace_back(work);
-        for (auto& th : pool) th.join();
-    }
-    if (failure) std::rethrow_exception(failure);
+    parallel_for(crops.size(), o.threads, [&](size_t i) {
+        r.shapes[i] = skeletonize_shape(std::move(crops[i].mask), crops[i].origin, o.skeleton, int(i));
+    });
     r.wall_ms = ms_since(t0);
     return r;
 }

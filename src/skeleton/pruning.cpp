@@ -83,4 +83,64 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     return st;
 }
 
+PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, double s,
+                             GraphWorkspace* workspace) {
+    PruneStats st;
+    st.sweeps = 1;
+    const int w = skel.width;
+    auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
+    GraphWorkspace local;
+    SkeletonGraph g = build_skeleton_graph(skel, workspace ? workspace : &local);
+    // End branches per junction, with whether they pass Eq. 3.5 at scale s.
+    struct EndBranch {
+        int chain;
+        bool short_enough;
+    };
+    std::vector<std::vector<EndBranch>> branches(g.nodes.size());
+    for (auto& c : g.chains) {
+        if (c.loop()) continue;
+        const auto& a = g.nodes[c.from];
+        const auto& b = g.nodes[c.to];
+        if ((a.kind == NodeKind::end) == (b.kind == NodeKind::end)) continue;
+        const bool end_first = a.kind == NodeKind::end;
+        const Pixel ep = end_first ? c.pixels.front() : c.pixels.back();
+        const Pixel bp = end_first ? c.pixels.back() : c.pixels.front();
+        const Pixel bb = c.pixels.size() > 2 ? (end_first ? c.pixels[c.pixels.size() - 2] : c.pixels[1]) : bp;
+        const double r = std::sqrt(double(std::max(d2(bp), d2(bb))));
+        branches[end_first ? c.to : c.from].push_back({c.id, distance(ep.vec(), bp.vec()) <= s * r});
+    }
+    std::vector<int32_t> touched;
+    auto touch = [&](Pixel q) {
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = q.x + dx, y = q.y + dy;
+                if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
+                    touched.push_back(y * w + x);
+            }
+    };
+    for (size_t j = 0; j < g.nodes.size(); ++j) {
+        auto& eb = branches[j];
+        // The two shortest end branches go when both are short and the
+        // junction keeps at least one other branch.
+        if (eb.size() < 2 || g.nodes[j].chains.size() < 3) continue;
+        std::stable_sort(eb.begin(), eb.end(), [&](const EndBranch& x, const EndBranch& y) {
+            return g.chains[x.chain].pixels.size() < g.chains[y.chain].pixels.size();
+        });
+        if (!eb[0].short_enough || !eb[1].short_enough) continue;
+        for (auto& q : g.nodes[j].pixels) touch(q);
+        for (int k = 0; k < 2; ++k) {
+            for (auto& p : g.chains[eb[k].chain].pixels) {
+                bool in_junction = false;
+                for (auto& q : g.nodes[j].pixels) in_junction = in_junction || q == p;
+                if (in_junction) continue;
+                skel.at(p.x, p.y) = 0;
+                touch(p);
+            }
+            ++st.branches_removed;
+        }
+    }
+    if (st.branches_removed > 0) thin_to_one_pixel(skel, std::move(touched));
+    return st;
+}
+
 }  // namespace satinflow

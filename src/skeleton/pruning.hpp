@@ -26,4 +26,10 @@ struct GraphWorkspace;
 PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
                           GraphWorkspace* workspace = nullptr);
 
+// The extra pruning of square ends (thesis 4.3.1), one sweep: at a junction
+// with at least three branches, its two shortest end branches are removed
+// when both satisfy Eq. 3.5 with scale s (the thesis uses sqrt 2).
+PruneStats prune_square_ends(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
+                             GraphWorkspace* workspace = nullptr);
+
 }  // namespace satinflow

@@ -1,0 +1,33 @@
+// From an image file to its design: the skeleton of every shape (chapter 3,
+// with the extra pruning of square ends of 4.3.1), its segmentation
+// (chapter 4) and its direction lines (chapter 5).
+#pragma once
+
+#include <string>
+
+#include "satinflow/design.hpp"
+#include "satinflow/pipeline.hpp"
+
+namespace satinflow {
+
+struct DigitizeOptions {
+    PipelineOptions pipeline = [] {
+        PipelineOptions p;
+        p.skeleton.square_end_s = 1.41421356237309515;
+        return p;
+    }();
+    DesignOptions design;
+    double px_per_mm = 10.0;  // working pixels per millimetre
+};
+
+struct DigitizeResult {
+    SkeletonResult skeleton;
+    Design design;
+    double design_ms = 0;  // segmentation and direction lines, summed over shapes
+};
+
+// Throws InputError for unreadable or unusable input.
+DigitizeResult digitize_image(const Image& image, const DigitizeOptions& options);
+DigitizeResult digitize_file(const std::string& path, const DigitizeOptions& options);
+
+}  // namespace satinflow
