@@ -23,7 +23,9 @@ struct DigitizeOptions {
 struct DigitizeResult {
     SkeletonResult skeleton;
     Design design;
-    double design_ms = 0;  // segmentation and direction lines, summed over shapes
+    double skeleton_ms = 0;     // the skeleton stages, summed over shapes
+    double design_ms = 0;       // segmentation and direction lines, summed over shapes
+    double design_wall_ms = 0;  // wall time of the design step (all shapes, in parallel)
 };
 
 // Throws InputError for unreadable or unusable input.

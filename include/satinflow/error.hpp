@@ -11,6 +11,7 @@ enum class ExitCode : int {
     internal = 1,     // a bug or an unexpected failure inside satinflow
     bad_input = 2,    // unreadable, broken, empty or oversized input, or bad options
     io_failure = 3,   // an output could not be written
+    quality = 4,      // `check --strict`: the design has crossings, regions without lines or ends off
 };
 
 // Thrown for input the user can fix (one line, no trailing newline).

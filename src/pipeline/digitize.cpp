@@ -22,13 +22,16 @@ DigitizeResult design_all(SkeletonResult skel, const DigitizeOptions& o) {
     d.skeleton_options = o.pipeline.skeleton;
     d.options = o.design;
     d.shapes.resize(skel.shapes.size());
+    const auto start = std::chrono::steady_clock::now();
     std::vector<double> ms(skel.shapes.size(), 0.0);
     parallel_for(skel.shapes.size(), o.pipeline.threads, [&](size_t i) {
         const auto t0 = std::chrono::steady_clock::now();
         d.shapes[i] = design_shape(skel.shapes[i], o.design, skel.scale);
         ms[i] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     });
+    r.design_wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     for (double v : ms) r.design_ms += v;
+    for (const auto& s : skel.shapes) r.skeleton_ms += s.times.total_ms();
     r.skeleton = std::move(skel);
     return r;
 }

@@ -6,11 +6,12 @@
 #include <map>
 #include <set>
 
+#include "raster/runs.hpp"
+
 namespace satinflow {
 namespace {
 
 constexpr int32_t kOutside = -1;
-constexpr int32_t kUnlabelled = -2;
 constexpr int32_t kCut = -3;
 
 // The pixels of an 8-connected digital line from a to b (crop coordinates).
@@ -30,67 +31,79 @@ void digital_line(Vec2 a, Vec2 b, Visit visit) {
 
 }  // namespace
 
-std::vector<std::vector<Vec2>> region_outline(const std::vector<int32_t>& labels, int w, int h, int label,
-                                              Pixel origin, int x0, int y0, int x1, int y1) {
-    if (x1 < 0) x1 = w;
-    if (y1 < 0) y1 = h;
-    auto in = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && labels[size_t(y) * w + x] == label; };
+std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<int32_t>& labels, int w, int h,
+                                                            int regions, Pixel origin) {
     // Directed pixel edges between corners (corner (i, j) is the point
-    // (i - 0.5, j - 0.5)), the region on their right in image coordinates.
+    // (i - 0.5, j - 0.5)), the region on their right in image coordinates,
+    // gathered per region in one pass.
     struct Edge {
         int x0, y0, x1, y1;
+        int64_t key;  // start corner
     };
-    std::vector<Edge> edges;
-    for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-            if (!in(x, y)) continue;
-            if (!in(x, y - 1)) edges.push_back({x, y, x + 1, y});
-            if (!in(x + 1, y)) edges.push_back({x + 1, y, x + 1, y + 1});
-            if (!in(x, y + 1)) edges.push_back({x + 1, y + 1, x, y + 1});
-            if (!in(x - 1, y)) edges.push_back({x, y + 1, x, y});
+    std::vector<std::vector<Edge>> edges(regions);
+    auto label = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h ? labels[size_t(y) * w + x] : -1; };
+    const int64_t stride = w + 1;
+    auto add = [&](int v, int x0, int y0, int x1, int y1) { edges[v].push_back({x0, y0, x1, y1, y0 * stride + x0}); };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int v = labels[size_t(y) * w + x];
+            if (v < 0 || v >= regions) continue;
+            if (label(x, y - 1) != v) add(v, x, y, x + 1, y);
+            if (label(x + 1, y) != v) add(v, x + 1, y, x + 1, y + 1);
+            if (label(x, y + 1) != v) add(v, x + 1, y + 1, x, y + 1);
+            if (label(x - 1, y) != v) add(v, x, y + 1, x, y);
         }
-    std::map<std::pair<int, int>, std::vector<int>> from;
-    for (int i = 0; i < int(edges.size()); ++i) from[{edges[i].x0, edges[i].y0}].push_back(i);
-    std::vector<char> used(edges.size(), 0);
-    std::vector<std::vector<Vec2>> outer, holes;
-    for (int start = 0; start < int(edges.size()); ++start) {
-        if (used[start]) continue;
-        std::vector<std::pair<int, int>> loop;
-        int e = start;
-        while (!used[e]) {
-            used[e] = 1;
-            loop.push_back({edges[e].x0, edges[e].y0});
-            const auto& next = from[{edges[e].x1, edges[e].y1}];
-            // Where two edges leave a corner (pixels touching diagonally),
-            // turn right, so 4-connected parts get loops of their own.
-            const int dx = edges[e].x1 - edges[e].x0, dy = edges[e].y1 - edges[e].y0;
-            int pick = -1;
-            for (int cand : next) {
-                if (used[cand] && cand != start) continue;
-                const int ex = edges[cand].x1 - edges[cand].x0, ey = edges[cand].y1 - edges[cand].y0;
-                const bool right_turn = dx * ey - dy * ex > 0;
-                if (pick < 0 || right_turn) pick = cand;
+    std::vector<std::vector<std::vector<Vec2>>> out(regions);
+    std::vector<std::pair<int, int>> loop;
+    for (int v = 0; v < regions; ++v) {
+        auto& ev = edges[v];
+        std::sort(ev.begin(), ev.end(), [](const Edge& a, const Edge& b) {
+            return a.key < b.key || (a.key == b.key && (a.x1 < b.x1 || (a.x1 == b.x1 && a.y1 < b.y1)));
+        });
+        std::vector<char> used(ev.size(), 0);
+        std::vector<std::vector<Vec2>> outer, holes;
+        for (int start = 0; start < int(ev.size()); ++start) {
+            if (used[start]) continue;
+            loop.clear();
+            int e = start;
+            while (!used[e]) {
+                used[e] = 1;
+                loop.push_back({ev[e].x0, ev[e].y0});
+                const int64_t key = ev[e].y1 * stride + ev[e].x1;
+                auto it = std::lower_bound(ev.begin(), ev.end(), key, [](const Edge& a, int64_t k) { return a.key < k; });
+                // Where two edges leave a corner (pixels touching diagonally),
+                // turn right, so 4-connected parts get loops of their own.
+                const int dx = ev[e].x1 - ev[e].x0, dy = ev[e].y1 - ev[e].y0;
+                int pick = -1;
+                for (; it != ev.end() && it->key == key; ++it) {
+                    const int cand = int(it - ev.begin());
+                    if (used[cand] && cand != start) continue;
+                    const int ex = it->x1 - it->x0, ey = it->y1 - it->y0;
+                    if (pick < 0 || dx * ey - dy * ex > 0) pick = cand;
+                }
+                if (pick < 0) break;
+                e = pick;
             }
-            if (pick < 0) break;
-            e = pick;
+            // Keep the corners only.
+            std::vector<Vec2> pts;
+            double area2 = 0;
+            const size_t n = loop.size();
+            for (size_t i = 0; i < n; ++i) {
+                const auto& p = loop[(i + n - 1) % n];
+                const auto& c = loop[i];
+                const auto& q = loop[(i + 1) % n];
+                area2 += double(c.first) * q.second - double(q.first) * c.second;
+                const bool straight =
+                    (c.first - p.first) * (q.second - c.second) == (c.second - p.second) * (q.first - c.first);
+                if (!straight) pts.push_back({c.first - 0.5 + origin.x, c.second - 0.5 + origin.y});
+            }
+            // With y down, outer loops run clockwise on screen: positive area.
+            (area2 > 0 ? outer : holes).push_back(std::move(pts));
         }
-        // Keep the corners only.
-        std::vector<Vec2> pts;
-        double area2 = 0;
-        const size_t n = loop.size();
-        for (size_t i = 0; i < n; ++i) {
-            const auto& p = loop[(i + n - 1) % n];
-            const auto& c = loop[i];
-            const auto& q = loop[(i + 1) % n];
-            area2 += double(c.first) * q.second - double(q.first) * c.second;
-            const bool straight = (c.first - p.first) * (q.second - c.second) == (c.second - p.second) * (q.first - c.first);
-            if (!straight) pts.push_back({c.first - 0.5 + origin.x, c.second - 0.5 + origin.y});
-        }
-        // With y down, outer loops run clockwise on screen: positive area.
-        (area2 > 0 ? outer : holes).push_back(std::move(pts));
+        for (auto& hl : holes) outer.push_back(std::move(hl));
+        out[v] = std::move(outer);
     }
-    for (auto& hl : holes) outer.push_back(std::move(hl));
-    return outer;
+    return out;
 }
 
 RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBoundary>& boundaries,
@@ -100,9 +113,7 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
     RegionMap out;
     std::vector<int32_t>& lab = out.labels;
     lab.assign(size_t(w) * h, kOutside);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            if (s.mask.at(x, y)) lab[size_t(y) * w + x] = kUnlabelled;
+    Mask free = s.mask;  // the shape less the cut pixels
     auto at = [&](int x, int y) -> int32_t& { return lab[size_t(y) * w + x]; };
     auto valid = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
 
@@ -117,7 +128,7 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
         auto extend = [&](Vec2 p, Vec2 dir) {
             for (int i = 0; i < 8; ++i) {
                 const Pixel q{int(std::lround(p.x)), int(std::lround(p.y))};
-                if (!valid(q.x, q.y) || at(q.x, q.y) == kOutside) break;
+                if (!valid(q.x, q.y) || !s.mask.at(q.x, q.y)) break;
                 p = p + dir * 0.5;
             }
             return p;
@@ -125,113 +136,153 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
         a = extend(a, -d);
         b = extend(b, d);
         digital_line(a, b, [&](Pixel p) {
-            if (!valid(p.x, p.y) || at(p.x, p.y) == kOutside) return;
+            if (!valid(p.x, p.y) || !s.mask.at(p.x, p.y)) return;
             at(p.x, p.y) = kCut;
+            free.at(p.x, p.y) = 0;
             cut_pixels[k].push_back(p.y * w + p.x);
         });
     }
 
-    // 4-connected components of the uncut pixels, in raster order.
+    // 4-connected components of the uncut pixels, numbered in raster order
+    // of their first pixel (runs and union-find).
+    const Runs runs = runs_of(free, true);
+    const std::vector<uint32_t> first_run = label_runs(runs, false);
+    std::vector<int> comp_of_run(runs.runs.size(), -1);
+    std::vector<int64_t> comp_area;
     int next = 0;
-    std::vector<int32_t> queue;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            if (at(x, y) != kUnlabelled) continue;
-            const int id = next++;
-            at(x, y) = id;
-            queue.assign(1, y * w + x);
-            for (size_t qi = 0; qi < queue.size(); ++qi) {
-                const int cx = queue[qi] % w, cy = queue[qi] / w;
-                const int nx[4] = {cx + 1, cx - 1, cx, cx}, ny[4] = {cy, cy, cy + 1, cy - 1};
-                for (int k = 0; k < 4; ++k)
-                    if (valid(nx[k], ny[k]) && at(nx[k], ny[k]) == kUnlabelled) {
-                        at(nx[k], ny[k]) = id;
-                        queue.push_back(ny[k] * w + nx[k]);
-                    }
-            }
+    for (size_t i = 0; i < runs.runs.size(); ++i) {
+        const uint32_t f = first_run[i];
+        if (comp_of_run[f] < 0) {
+            comp_of_run[f] = next++;
+            comp_area.push_back(0);
         }
-    // Cut pixels join a region next to them (breadth first from the
-    // labelled pixels, in raster order).
-    queue.clear();
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            if (at(x, y) >= 0) queue.push_back(y * w + x);
-    if (queue.empty()) {
-        for (auto& v : lab)
-            if (v == kCut) v = 0;
+        const int id = comp_of_run[f];
+        const Run& r = runs.runs[i];
+        for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = id;
+        comp_area[id] += r.x1 - r.x0 + 1;
+    }
+    // Cut pixels join a region next to them, pass by pass (a pixel deep in
+    // a thick cut waits for its neighbours).
+    if (next == 0) {
         next = 1;
+        comp_area.assign(1, 0);
     }
-    for (size_t qi = 0; qi < queue.size(); ++qi) {
-        const int cx = queue[qi] % w, cy = queue[qi] / w;
-        const int nx[4] = {cx + 1, cx - 1, cx, cx}, ny[4] = {cy, cy, cy + 1, cy - 1};
-        for (int k = 0; k < 4; ++k)
-            if (valid(nx[k], ny[k]) && at(nx[k], ny[k]) == kCut) {
-                at(nx[k], ny[k]) = at(cx, cy);
-                queue.push_back(ny[k] * w + nx[k]);
+    std::vector<int32_t> cuts;
+    for (const auto& list : cut_pixels) cuts.insert(cuts.end(), list.begin(), list.end());
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    std::vector<int32_t> pending = cuts;
+    while (!pending.empty()) {
+        std::vector<int32_t> left;
+        for (int32_t i : pending) {
+            const int cx = i % w, cy = i / w;
+            const int nx[4] = {cx + 1, cx - 1, cx, cx}, ny[4] = {cy, cy, cy + 1, cy - 1};
+            int v = -1;
+            for (int k = 0; k < 4 && v < 0; ++k)
+                if (valid(nx[k], ny[k]) && at(nx[k], ny[k]) >= 0) v = at(nx[k], ny[k]);
+            if (v < 0) {
+                left.push_back(i);
+                continue;
             }
+            lab[i] = v;
+            ++comp_area[v];
+        }
+        if (left.size() == pending.size()) {
+            // Cut pixels with no region around (a shape that is all cut).
+            for (int32_t i : left) {
+                lab[i] = 0;
+                ++comp_area[0];
+            }
+            break;
+        }
+        pending.swap(left);
     }
-    for (auto& v : lab)
-        if (v == kCut) v = 0;  // cut pixels with no region around (cannot stay unlabelled)
 
     // Slivers join the neighbour with the longest shared border, smallest
-    // first, until none is left.
-    while (next > 1) {
-        std::vector<int64_t> area(next, 0);
-        for (auto v : lab)
-            if (v >= 0) ++area[v];
-        int small = -1;
-        for (int r = 0; r < next; ++r)
-            if (area[r] < min_region_px && (small < 0 || area[r] < area[small])) small = r;
-        if (small < 0) break;
-        std::map<int, int> border;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (at(x, y) != small) continue;
-                const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
-                for (int k = 0; k < 4; ++k)
-                    if (valid(nx[k], ny[k]) && at(nx[k], ny[k]) >= 0 && at(nx[k], ny[k]) != small)
-                        ++border[at(nx[k], ny[k])];
+    // first (a union of labels, applied once at the end).
+    std::vector<int> parent(next);
+    for (int r = 0; r < next; ++r) parent[r] = r;
+    auto root = [&](int r) {
+        while (parent[r] != r) r = parent[r] = parent[parent[r]];
+        return r;
+    };
+    std::vector<int> small;
+    for (int r = 0; r < next; ++r)
+        if (comp_area[r] < min_region_px) small.push_back(r);
+    if (!small.empty() && next > 1) {
+        std::vector<std::vector<int32_t>> pixels_of(next);
+        std::vector<char> is_small(next, 0);
+        for (int r : small) is_small[r] = 1;
+        for (int i = 0; i < int(lab.size()); ++i)
+            if (lab[i] >= 0 && is_small[lab[i]]) pixels_of[lab[i]].push_back(i);
+        std::stable_sort(small.begin(), small.end(), [&](int a, int b) { return comp_area[a] < comp_area[b]; });
+        for (int r : small) {
+            const int me = root(r);
+            if (comp_area[me] >= min_region_px) continue;  // grown by an earlier merge
+            std::map<int, int> border;
+            for (int rr = 0; rr < next; ++rr) {
+                if (root(rr) != me) continue;
+                for (int32_t i : pixels_of[rr]) {
+                    const int x = i % w, y = i / w;
+                    const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+                    for (int k = 0; k < 4; ++k) {
+                        if (!valid(nx[k], ny[k]) || at(nx[k], ny[k]) < 0) continue;
+                        const int o = root(at(nx[k], ny[k]));
+                        if (o != me) ++border[o];
+                    }
+                }
             }
-        int into = -1;
-        for (auto [r, n] : border)
-            if (into < 0 || n > border[into]) into = r;
-        if (into < 0) break;  // an island: keep it
-        for (auto& v : lab)
-            if (v == small) v = into;
-            else if (v > small) --v;
-        --next;
+            int into = -1;
+            for (auto [o, n] : border)
+                if (into < 0 || n > border[into]) into = o;
+            if (into < 0) continue;  // an island: keep it
+            parent[me] = into;
+            comp_area[into] += comp_area[me];
+            for (int32_t i : pixels_of[me]) pixels_of[into].push_back(i);
+            pixels_of[me].clear();
+        }
     }
-    // Compact labels in raster order of first pixel.
-    {
-        std::vector<int> remap(next, -1);
+    // Compact labels in raster order of first pixel (already so unless
+    // slivers were merged).
+    std::vector<int> remap(next);
+    bool merged = false;
+    for (int r = 0; r < next; ++r) merged = merged || root(r) != r;
+    if (merged) {
+        std::fill(remap.begin(), remap.end(), -1);
         int k = 0;
         for (auto& v : lab)
             if (v >= 0) {
-                if (remap[v] < 0) remap[v] = k++;
-                v = remap[v];
+                const int r = root(v);
+                if (remap[r] < 0) remap[r] = k++;
+                v = remap[r];
             }
         next = k;
+    } else {
+        for (int r = 0; r < next; ++r) remap[r] = r;
     }
 
+    // Areas from the runs and the cut pixels; neighbours meet only
+    // where a cut was (components are 4-separated by the cuts).
     out.regions.resize(next);
     std::vector<std::set<int>> nb(next), sb_of(next), curves_of(next);
-    std::vector<std::array<int, 4>> bbox(next, {w, h, 0, 0});
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const int v = at(x, y);
-            if (v < 0) continue;
-            ++out.regions[v].area;
-            bbox[v] = {std::min(bbox[v][0], x), std::min(bbox[v][1], y), std::max(bbox[v][2], x + 1),
-                       std::max(bbox[v][3], y + 1)};
-            if (x + 1 < w && at(x + 1, y) >= 0 && at(x + 1, y) != v) {
-                nb[v].insert(at(x + 1, y));
-                nb[at(x + 1, y)].insert(v);
-            }
-            if (y + 1 < h && at(x, y + 1) >= 0 && at(x, y + 1) != v) {
-                nb[v].insert(at(x, y + 1));
-                nb[at(x, y + 1)].insert(v);
+    auto grow = [&](int v, int x0, int x1, int) { out.regions[v].area += x1 - x0 + 1; };
+    for (size_t i = 0; i < runs.runs.size(); ++i) {
+        const Run& r = runs.runs[i];
+        grow(at(r.x0, r.y), r.x0, r.x1, r.y);
+    }
+    for (int32_t i : cuts) {
+        const int cx = i % w, cy = i / w, v = lab[i];
+        grow(v, cx, cx, cy);
+        const int nx[4] = {cx + 1, cx - 1, cx, cx}, ny[4] = {cy, cy, cy + 1, cy - 1};
+        for (int k = 0; k < 4; ++k) {
+            if (!valid(nx[k], ny[k])) continue;
+            const int o = at(nx[k], ny[k]);
+            if (o >= 0 && o != v) {
+                nb[v].insert(o);
+                nb[o].insert(v);
             }
         }
+    }
     for (size_t k = 0; k < boundaries.size(); ++k)
         for (int32_t i : cut_pixels[k]) {
             const int cx = i % w, cy = i / w;
@@ -255,8 +306,9 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
         reg.neighbours.assign(nb[r].begin(), nb[r].end());
         reg.segment_boundaries.assign(sb_of[r].begin(), sb_of[r].end());
         reg.skeleton_curves.assign(curves_of[r].begin(), curves_of[r].end());
-        reg.outline = region_outline(lab, w, h, r, s.origin, bbox[r][0], bbox[r][1], bbox[r][2], bbox[r][3]);
     }
+    auto outlines = region_outlines(lab, w, h, next, s.origin);
+    for (int r = 0; r < next; ++r) out.regions[r].outline = std::move(outlines[r]);
     return out;
 }
 

@@ -24,12 +24,9 @@ struct RegionMap {
 RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBoundary>& boundaries,
                         int min_region_px = 6);
 
-// The pixel-corner outlines of the pixels labelled `label`, in working-image
-// coordinates: outer loops first, then holes.
-// Only the window [x0, x1) x [y0, y1) of the label image is read (the
-// region's bounding box; -1 for x1 / y1: the whole width / height).
-std::vector<std::vector<Vec2>> region_outline(const std::vector<int32_t>& labels, int width, int height,
-                                              int label, Pixel origin, int x0 = 0, int y0 = 0, int x1 = -1,
-                                              int y1 = -1);
+// Per label 0 .. regions - 1, the pixel-corner outlines of its pixels, in
+// working-image coordinates: outer loops first, then holes.
+std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<int32_t>& labels, int width,
+                                                            int height, int regions, Pixel origin);
 
 }  // namespace satinflow
