@@ -46,12 +46,13 @@ public:
         l.skeleton_t = t;
         l.a = *a;
         l.b = *b;
-        l.region = region >= 0 ? region : region_at(anchor, (a->pos + b->pos) * 0.5);
+        l.region = region >= 0 ? region : region_at((a->pos + b->pos) * 0.5, anchor);
         lines.push_back(l);
         return true;
     }
 
-    // The region of a point, else of a fallback point, else the nearest labelled pixel.
+    // The region of a point (a line's middle), else of a fallback point,
+    // else of the nearest labelled pixel.
     int region_at(Vec2 p, Vec2 fallback) const {
         for (Vec2 q : {p, fallback}) {
             const Pixel px{int(std::lround(q.x)), int(std::lround(q.y))};
@@ -158,7 +159,7 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
         l.a = caster.nearest_boundary(seg.candidates[k][pick]);
         l.b = {EndOn::segment_boundary, sb.id, 0.5, mid};
         if (l.a.id < 0 || distance(l.a.pos, l.b.pos) < 0.5) continue;
-        l.region = b.region_at(bp, (l.a.pos + l.b.pos) * 0.5);
+        l.region = b.region_at((l.a.pos + l.b.pos) * 0.5, bp);
         b.lines.push_back(l);
     }
 

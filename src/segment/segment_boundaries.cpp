@@ -11,6 +11,13 @@
 namespace satinflow {
 namespace {
 
+// Chain pixels next to the branch point whose feature points join the
+// candidates.
+constexpr size_t kBranchPixels = 3;
+// A junction of this many branches or more (a star's centre) is cut on
+// every branch, like a cluster of branch points.
+constexpr size_t kCutAllDegree = 5;
+
 Vec2 unit(Vec2 v) {
     const double n = norm(v);
     return n > 0 ? v / n : Vec2{0, 0};
@@ -67,16 +74,22 @@ bool choose_points(const BranchEnd& b, const SkeletonView& view, const std::vect
     return true;
 }
 
-std::vector<Vec2> neighbour_features(const SkeletonView& view, Pixel bp) {
+// The candidates of getSL: the distinct feature points of the branch
+// point's 8 neighbours and of the branch's first pixels (at a junction of
+// many branches the neighbours alone may not see both sides of a branch).
+std::vector<Vec2> neighbour_features(const SkeletonView& view, const BranchEnd& b) {
     std::vector<Vec2> pts;
+    auto add = [&](Pixel n) {
+        if (!view.inside(n)) return;
+        const Vec2 f = view.feature_point(n).vec();
+        if (std::find(pts.begin(), pts.end(), f) == pts.end()) pts.push_back(f);
+    };
+    const Pixel bp = view.node_pixel(b);
     for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            if (dx == 0 && dy == 0) continue;
-            const Pixel n{bp.x + dx, bp.y + dy};
-            if (!view.inside(n)) continue;
-            const Vec2 f = view.feature_point(n).vec();
-            if (std::find(pts.begin(), pts.end(), f) == pts.end()) pts.push_back(f);
-        }
+        for (int dx = -1; dx <= 1; ++dx)
+            if (dx != 0 || dy != 0) add({bp.x + dx, bp.y + dy});
+    const std::vector<Pixel> px = view.pixels_from_node(b);
+    for (size_t i = 1; i < px.size() && i <= kBranchPixels; ++i) add(px[i]);
     return pts;
 }
 
@@ -125,11 +138,20 @@ Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex
         while (parent[a] != a) a = parent[a] = parent[parent[a]];
         return a;
     };
+    // Branch points joined by one chain whose maximal disks overlap are one
+    // junction too: the short chain between them is the middle of a crossing.
+    auto joined = [&](int a, int b) {
+        for (const auto& br : view.branches(a))
+            if (br.far_node == b) return true;
+        return false;
+    };
     for (size_t i = 0; i < branch_nodes.size(); ++i)
         for (size_t j = i + 1; j < branch_nodes.size(); ++j) {
             const int a = branch_nodes[i], b = branch_nodes[j];
             const double d = distance(s.nodes[a].position, s.nodes[b].position);
-            if (d < radius[a] || d < radius[b]) parent[find(a)] = find(b);
+            const bool inside = d < radius[a] || d < radius[b];
+            const bool overlapping = d < radius[a] + radius[b] && joined(a, b);
+            if (inside || overlapping) parent[find(a)] = find(b);
         }
     std::vector<int> cluster_of(s.nodes.size(), -1);
     for (int id : branch_nodes) {
@@ -153,7 +175,9 @@ Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex
     std::vector<Request> requests;
     for (int id : branch_nodes) {
         const auto& br = view.branches(id);
-        if (cluster_of[id] < 0) {
+        if (cluster_of[id] < 0 && br.size() >= kCutAllDegree) {
+            for (int k = 0; k < int(br.size()); ++k) requests.push_back({id, k, -1});
+        } else if (cluster_of[id] < 0) {
             const auto [i, j] = most_continuous_pair(view, id, options.continuity);
             if (i >= 0) out.merges.push_back({id, br[i].curve, br[j].curve});
             for (int k = 0; k < int(br.size()); ++k)
@@ -169,7 +193,7 @@ Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex
     std::vector<std::vector<Vec2>> cands;
     for (const Request& r : requests) {
         const BranchEnd& b = view.branches(r.node)[r.branch];
-        std::vector<Vec2> pts = neighbour_features(view, view.node_pixel(b));
+        std::vector<Vec2> pts = neighbour_features(view, b);
         Vec2 p, q;
         if (!choose_points(b, view, pts, p, q)) continue;
         SegmentBoundary sb;
