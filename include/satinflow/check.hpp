@@ -18,8 +18,8 @@ struct CheckOptions {
 
 // One finding, for people: which shape, which item, what is wrong.
 struct Finding {
-    int shape = -1;
-    std::string what;  // "error3", "error4", "error6", "end_off"
+    int shape = -1;    // position in Design::shapes
+    std::string what;  // "error3", "error4", "error6", "end_off", "bad_region"
     std::string detail;
 };
 
@@ -27,7 +27,7 @@ struct QualityReport {
     int error3_crossings = 0;              // crossing pairs of direction lines / segment boundaries
     int error4_regions_without_lines = 0;  // regions with no direction line
     int error6_misoriented = 0;            // direction lines > 30 deg from the local skeleton normal
-    int ends_off_boundary = 0;             // line ends > 0.5 px from what they end on
+    int ends_off_boundary = 0;             // line ends farther than end_tolerance_px from what they end on
     int regions = 0;
     int segment_boundaries = 0;
     int direction_lines = 0;

@@ -79,9 +79,9 @@ public:
 
     bool crosses_any(const DirectionLine& l) const {
         for (const auto& o : lines)
-            if (segments_cross(l.a.pos, l.b.pos, o.a.pos, o.b.pos, 0.01)) return true;
+            if (segments_cross(l.a.pos, l.b.pos, o.a.pos, o.b.pos)) return true;
         for (const auto& sb : seg_.boundaries)
-            if (segments_cross(l.a.pos, l.b.pos, sb.a.pos, sb.b.pos, 0.01)) return true;
+            if (segments_cross(l.a.pos, l.b.pos, sb.a.pos, sb.b.pos)) return true;
         return false;
     }
 
@@ -217,7 +217,7 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
                 Vec2 a0, a1, b0, b1;
                 seg_of(i, a0, a1);
                 seg_of(j, b0, b1);
-                return segments_cross(a0, a1, b0, b1, 0.01);
+                return segments_cross(a0, a1, b0, b1);
             },
             [&](int i) {
                 // Segment boundaries rank lowest: a line always goes first.

@@ -1,17 +1,19 @@
-// Crossings of straight line segments, and their removal (thesis 5.5.2:
-// the item with the most crossings goes first, until none cross).
+// Removal of crossing line segments (thesis 5.5.2: the item with the most
+// crossings goes first, until none cross).
 #pragma once
 
 #include <vector>
 
+#include "geometry/segment_crossings.hpp"
 #include "satinflow/geometry.hpp"
 
 namespace satinflow {
 
-// Whether segments a0-a1 and b0-b1 cross at a point interior to both
-// (farther than `margin` from every end along each segment); collinear
-// overlaps longer than the margin count.
-bool segments_cross(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, double margin = 1e-6);
+// Whether segments a0-a1 and b0-b1 cross (segment_crossing's rule: a point
+// interior to both, or a collinear overlap).
+inline bool segments_cross(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+    return segment_crossing({a0, a1}, {b0, b1}).has_value();
+}
 
 // Of n items, removes one at a time the item with the most crossings, until
 // none cross; among equals, the one with the highest rank(i). Returns the

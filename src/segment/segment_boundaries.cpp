@@ -267,7 +267,7 @@ Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex
         if (!drop[i]) alive.push_back(i);
     const std::vector<int> kept = remove_crossings(int(alive.size()), [&](int i, int j) {
         const auto &x = sbs[alive[i]], &y = sbs[alive[j]];
-        return segments_cross(x.a.pos, x.b.pos, y.a.pos, y.b.pos, 0.01);
+        return segments_cross(x.a.pos, x.b.pos, y.a.pos, y.b.pos);
     });
     for (int k : kept) {
         SegmentBoundary sb = sbs[alive[k]];
