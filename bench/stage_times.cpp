@@ -20,7 +20,6 @@
 // as a PNG into a temporary folder and loaded like any other file.
 // --write-synthetic DIR writes DIR/synthetic-N.png for the --synthetic sizes
 // (default 512 1024 2048 4096) and exits: 8-bit grey, shape white on black.
-#include <png.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -41,6 +40,7 @@
 
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
+#include "mask_png.hpp"
 #include "synthetic.hpp"
 #include "util/process_setup.hpp"
 
@@ -90,19 +90,7 @@ double median(std::vector<double> v) {
 }
 
 void write_synthetic_png(const fs::path& path, int n) {
-    Mask m = bench::synthetic_mask(n);
-    std::vector<uint8_t> grey = bench::synthetic_grey(m);
-    png_image image;
-    std::memset(&image, 0, sizeof image);
-    image.version = PNG_IMAGE_VERSION;
-    image.width = png_uint_32(n);
-    image.height = png_uint_32(n);
-    image.format = PNG_FORMAT_GRAY;
-    if (!png_image_write_to_file(&image, path.string().c_str(), 0, grey.data(), 0, nullptr)) {
-        std::string msg = image.message;
-        png_image_free(&image);
-        throw OutputError("cannot write " + path.string() + ": " + msg);
-    }
+    bench::write_mask_png(path.string(), bench::synthetic_mask(n));
 }
 
 // --one: everything for one input, in this (fresh) process.

@@ -118,11 +118,4 @@ inline Mask synthetic_mask(int n) {
     return m;
 }
 
-// Grey 8-bit pixels of the mask: shape white (255) on black (0).
-inline std::vector<uint8_t> synthetic_grey(const Mask& m) {
-    std::vector<uint8_t> g(m.data.size());
-    for (size_t i = 0; i < g.size(); ++i) g[i] = m.data[i] ? 255 : 0;
-    return g;
-}
-
 }  // namespace satinflow::bench

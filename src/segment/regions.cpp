@@ -35,31 +35,61 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
                                                             int regions, Pixel origin) {
     // Directed pixel edges between corners (corner (i, j) is the point
     // (i - 0.5, j - 0.5)), the region on their right in image coordinates,
-    // gathered per region in one pass.
+    // gathered per region.
     struct Edge {
         int x0, y0, x1, y1;
         int64_t key;  // start corner
     };
     std::vector<std::vector<Edge>> edges(regions);
-    auto label = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h ? labels[size_t(y) * w + x] : -1; };
     const int64_t stride = w + 1;
-    auto add = [&](int v, int x0, int y0, int x1, int y1) { edges[v].push_back({x0, y0, x1, y1, y0 * stride + x0}); };
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const int v = labels[size_t(y) * w + x];
-            if (v < 0 || v >= regions) continue;
-            if (label(x, y - 1) != v) add(v, x, y, x + 1, y);
-            if (label(x + 1, y) != v) add(v, x + 1, y, x + 1, y + 1);
-            if (label(x, y + 1) != v) add(v, x + 1, y + 1, x, y + 1);
-            if (label(x - 1, y) != v) add(v, x, y + 1, x, y);
+    auto add = [&](int v, int x0, int y0, int x1, int y1) {
+        if (v >= 0 && v < regions) edges[v].push_back({x0, y0, x1, y1, y0 * stride + x0});
+    };
+    // Horizontal edges between rows y - 1 and y (rows -1 and h are outside),
+    // then vertical edges between columns x - 1 and x: each place where the
+    // label changes is the edge of the pixels on both sides.
+    const std::vector<int32_t> outside(size_t(w), -1);
+    constexpr int kChunk = 32;  // pixels compared at once before looking closer
+    for (int y = 0; y <= h; ++y) {
+        const int32_t* up = y > 0 ? &labels[size_t(y - 1) * w] : outside.data();
+        const int32_t* cur = y < h ? &labels[size_t(y) * w] : outside.data();
+        for (int x0 = 0; x0 < w; x0 += kChunk) {
+            const int x1 = std::min(w, x0 + kChunk);
+            if (std::equal(up + x0, up + x1, cur + x0)) continue;  // most of a row is
+            for (int x = x0; x < x1; ++x) {
+                if (up[x] == cur[x]) continue;
+                add(cur[x], x, y, x + 1, y);  // top edge of (x, y)
+                add(up[x], x + 1, y, x, y);   // bottom edge of (x, y - 1)
+            }
         }
+    }
+    for (int y = 0; y < h; ++y) {
+        const int32_t* row = &labels[size_t(y) * w];
+        auto vertical = [&](int x) {
+            const int32_t left = x > 0 ? row[x - 1] : -1, right = x < w ? row[x] : -1;
+            if (left == right) return;
+            add(right, x, y + 1, x, y);  // left edge of (x, y)
+            add(left, x, y, x, y + 1);   // right edge of (x - 1, y)
+        };
+        vertical(0);
+        vertical(w);
+        for (int x0 = 1; x0 < w; x0 += kChunk) {
+            const int x1 = std::min(w, x0 + kChunk);
+            if (std::equal(row + x0 - 1, row + x1 - 1, row + x0)) continue;
+            for (int x = x0; x < x1; ++x) vertical(x);
+        }
+    }
     std::vector<std::vector<std::vector<Vec2>>> out(regions);
     std::vector<std::pair<int, int>> loop;
+    // The first edge (in key order) leaving each corner, for the region
+    // being chained; reset after it.
+    std::vector<int32_t> first_out(size_t(stride) * (h + 1), -1);
     for (int v = 0; v < regions; ++v) {
         auto& ev = edges[v];
         std::sort(ev.begin(), ev.end(), [](const Edge& a, const Edge& b) {
             return a.key < b.key || (a.key == b.key && (a.x1 < b.x1 || (a.x1 == b.x1 && a.y1 < b.y1)));
         });
+        for (int i = int(ev.size()) - 1; i >= 0; --i) first_out[ev[i].key] = i;
         std::vector<char> used(ev.size(), 0);
         std::vector<std::vector<Vec2>> outer, holes;
         for (int start = 0; start < int(ev.size()); ++start) {
@@ -70,13 +100,12 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
                 used[e] = 1;
                 loop.push_back({ev[e].x0, ev[e].y0});
                 const int64_t key = ev[e].y1 * stride + ev[e].x1;
-                auto it = std::lower_bound(ev.begin(), ev.end(), key, [](const Edge& a, int64_t k) { return a.key < k; });
                 // Where two edges leave a corner (pixels touching diagonally),
                 // turn right, so 4-connected parts get loops of their own.
                 const int dx = ev[e].x1 - ev[e].x0, dy = ev[e].y1 - ev[e].y0;
                 int pick = -1;
-                for (; it != ev.end() && it->key == key; ++it) {
-                    const int cand = int(it - ev.begin());
+                for (int cand = first_out[key]; cand >= 0 && cand < int(ev.size()) && ev[cand].key == key; ++cand) {
+                    const auto it = ev.begin() + cand;
                     if (used[cand] && cand != start) continue;
                     const int ex = it->x1 - it->x0, ey = it->y1 - it->y0;
                     if (pick < 0 || dx * ey - dy * ex > 0) pick = cand;
@@ -102,6 +131,7 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
         }
         for (auto& hl : holes) outer.push_back(std::move(hl));
         out[v] = std::move(outer);
+        for (const Edge& ed : ev) first_out[ed.key] = -1;
     }
     return out;
 }
@@ -213,8 +243,14 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
         std::vector<std::vector<int32_t>> pixels_of(next);
         std::vector<char> is_small(next, 0);
         for (int r : small) is_small[r] = 1;
-        for (int i = 0; i < int(lab.size()); ++i)
-            if (lab[i] >= 0 && is_small[lab[i]]) pixels_of[lab[i]].push_back(i);
+        for (size_t i = 0; i < runs.runs.size(); ++i) {
+            const Run& r = runs.runs[i];
+            const int v = at(r.x0, r.y);
+            if (is_small[v])
+                for (int x = r.x0; x <= r.x1; ++x) pixels_of[v].push_back(r.y * w + x);
+        }
+        for (int32_t i : cuts)
+            if (is_small[lab[i]]) pixels_of[lab[i]].push_back(i);
         std::stable_sort(small.begin(), small.end(), [&](int a, int b) { return comp_area[a] < comp_area[b]; });
         for (int r : small) {
             const int me = root(r);
@@ -242,20 +278,24 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
             pixels_of[me].clear();
         }
     }
-    // Compact labels in raster order of first pixel (already so unless
-    // slivers were merged).
+    // Labels from 0 in raster order of the regions' first uncut pixels.
     std::vector<int> remap(next);
     bool merged = false;
     for (int r = 0; r < next; ++r) merged = merged || root(r) != r;
     if (merged) {
-        std::fill(remap.begin(), remap.end(), -1);
+        // Merged regions take the place of their first member.
+        std::vector<int> id_of_root(next, -1);
         int k = 0;
-        for (auto& v : lab)
-            if (v >= 0) {
-                const int r = root(v);
-                if (remap[r] < 0) remap[r] = k++;
-                v = remap[r];
-            }
+        for (int r = 0; r < next; ++r) {
+            const int top = root(r);
+            if (id_of_root[top] < 0) id_of_root[top] = k++;
+            remap[r] = id_of_root[top];
+        }
+        for (const Run& r : runs.runs) {
+            const int v = remap[at(r.x0, r.y)];
+            for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = v;
+        }
+        for (int32_t i : cuts) lab[i] = remap[lab[i]];
         next = k;
     } else {
         for (int r = 0; r < next; ++r) remap[r] = r;
