@@ -58,15 +58,17 @@ void write_bytes(const fs::path& p, const std::string& bytes) {
 }
 
 // A one-line message on stderr, exit code 2, no output file.
-void expect_bad_input(const std::string& name, const fs::path& input, const std::string& extra = "") {
+void expect_bad_input(const std::string& name, const fs::path& input, const std::string& extra = "",
+                      const std::string& command = "skeleton") {
     fs::path dir = temp_dir(name);
     fs::path out = dir / "out";
-    CliRun r = run_cli("skeleton " + input.string() + " -o " + out.string() + " " + extra, dir);
+    CliRun r = run_cli(command + " " + input.string() + " -o " + out.string() + " " + extra, dir);
     EXPECT_EQ(r.code, 2) << name << ": " << r.err;
     ASSERT_FALSE(r.err.empty()) << name;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << name << ": not one line: " << r.err;
     EXPECT_EQ(r.err.rfind("satinflow: ", 0), 0u) << name << ": " << r.err;
     EXPECT_FALSE(fs::exists(out / (input.stem().string() + ".skeleton.json"))) << name;
+    EXPECT_FALSE(fs::exists(out / (input.stem().string() + ".design.json"))) << name;
     fs::remove_all(dir);
 }
 
@@ -136,6 +138,13 @@ TEST(Cli, BadInputGetsOneLineAndExitCode2) {
     expect_bad_input("empty image", dir / "blank.pgm");
     // Bad options.
     expect_bad_input("bad option value", fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png", "--T -3");
+    // The same for digitize.
+    expect_bad_input("digitize: not an image", dir / "text.png", "", "digitize");
+    expect_bad_input("digitize: truncated png", dir / "truncated.png", "", "digitize");
+    expect_bad_input("digitize: empty image", dir / "blank.pgm", "", "digitize");
+    expect_bad_input("digitize: over the pixel limit", dir / "huge.pgm", "", "digitize");
+    expect_bad_input("digitize: bad continuity", fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png",
+                     "--continuity sideways", "digitize");
     fs::remove_all(dir);
 }
 
@@ -168,5 +177,95 @@ TEST(Cli, UnwritableOutputIsExitCode3) {
     CliRun r = run_cli("skeleton " + sample.string() + " -o " + (dir / "file" / "sub").string(), dir);
     EXPECT_EQ(r.code, 3) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    fs::remove_all(dir);
+}
+
+TEST(Cli, DigitizeSampleWritesTheDesignAndItsCheck) {
+    fs::path dir = temp_dir("digitize");
+    const fs::path sample = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    CliRun r = run_cli("digitize " + sample.string() + " -o " + (dir / "a").string() + " --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto q = nlohmann::json::parse(r.out);
+    for (const char* key : {"error3_crossings", "error4_regions_without_lines", "error6_misoriented",
+                            "ends_off_boundary", "regions", "segment_boundaries", "direction_lines",
+                            "branch_points", "category"})
+        EXPECT_TRUE(q.contains(key)) << key;
+    EXPECT_EQ(q["error3_crossings"], 0);
+    EXPECT_EQ(q["error4_regions_without_lines"], 0);
+    EXPECT_EQ(q["ends_off_boundary"], 0);
+    EXPECT_GE(q["regions"].get<int>(), 2);
+    const fs::path design = dir / "a" / "B.design.json";
+    ASSERT_TRUE(fs::exists(design));
+    ASSERT_TRUE(fs::exists(dir / "a" / "B.design.svg"));
+    const auto d = nlohmann::json::parse(slurp(design));
+    EXPECT_EQ(d["px_per_mm"], 10.0);
+
+    // check reads it back to the same figures.
+    CliRun c = run_cli("check " + design.string() + " --json --strict", dir);
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_EQ(nlohmann::json::parse(c.out), q);
+    c = run_cli("check " + design.string(), dir);
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_NE(c.out.find("error 3"), std::string::npos) << c.out;
+
+    // Byte-identical across runs and thread counts.
+    r = run_cli("digitize " + sample.string() + " -o " + (dir / "b").string() + " --threads 1", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(design), slurp(dir / "b" / "B.design.json"));
+    EXPECT_EQ(slurp(dir / "a" / "B.design.svg"), slurp(dir / "b" / "B.design.svg"));
+    // The summary names the physical size.
+    EXPECT_NE(r.out.find("px/mm"), std::string::npos) << r.out;
+    fs::remove_all(dir);
+}
+
+TEST(Cli, CheckFindsCrossingsAndRejectsBrokenFiles) {
+    fs::path dir = temp_dir("check");
+    const fs::path sample = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    ASSERT_EQ(run_cli("digitize " + sample.string() + " -o " + dir.string(), dir).code, 0);
+    auto d = nlohmann::json::parse(slurp(dir / "B.design.json"));
+    // Two direction lines of the shape turned into an X.
+    auto& lines = d["shapes"][0]["direction_lines"];
+    ASSERT_GE(lines.size(), 2u);
+    auto& l0 = lines[0];
+    auto& l1 = lines[1];
+    const double ax = l0["a"]["x"], ay = l0["a"]["y"], bx = l0["b"]["x"], by = l0["b"]["y"];
+    const double mx = (ax + bx) / 2, my = (ay + by) / 2;
+    l1["a"]["x"] = mx - (by - ay) / 2;
+    l1["a"]["y"] = my + (bx - ax) / 2;
+    l1["b"]["x"] = mx + (by - ay) / 2;
+    l1["b"]["y"] = my - (bx - ax) / 2;
+    write_bytes(dir / "crossed.json", d.dump());
+    CliRun c = run_cli("check " + (dir / "crossed.json").string() + " --json", dir);
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_GE(nlohmann::json::parse(c.out)["error3_crossings"].get<int>(), 1);
+    c = run_cli("check " + (dir / "crossed.json").string() + " --strict", dir);
+    EXPECT_EQ(c.code, 4) << c.err;
+
+    for (const std::string& bad : {std::string("not json"), std::string("{}"), std::string("[1, 2]"),
+                                   slurp(dir / "B.design.json").substr(0, 5000)}) {
+        write_bytes(dir / "bad.json", bad);
+        c = run_cli("check " + (dir / "bad.json").string(), dir);
+        EXPECT_EQ(c.code, 2) << bad.substr(0, 40);
+        EXPECT_EQ(c.err.find('\n'), c.err.size() - 1) << c.err;
+        EXPECT_EQ(c.err.rfind("satinflow: ", 0), 0u) << c.err;
+    }
+    c = run_cli("check " + (dir / "missing.json").string(), dir);
+    EXPECT_EQ(c.code, 2);
+    fs::remove_all(dir);
+}
+
+TEST(Cli, DigitizeSinglePixel) {
+    fs::path dir = temp_dir("digitize-tiny");
+    std::string px(25, '\0');
+    px[12] = '\xff';
+    write_bytes(dir / "one.pgm", "P5\n5 5\n255\n" + px);
+    CliRun r = run_cli("digitize " + (dir / "one.pgm").string() + " -o " + dir.string() + " --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto q = nlohmann::json::parse(r.out);
+    EXPECT_EQ(q["regions"], 1);
+    EXPECT_EQ(q["direction_lines"], 1);
+    EXPECT_EQ(q["error4_regions_without_lines"], 0);
+    const auto d = nlohmann::json::parse(slurp(dir / "one.design.json"));
+    EXPECT_EQ(d["shapes"][0]["direction_lines"][0]["kind"], "no_skeleton");
     fs::remove_all(dir);
 }
