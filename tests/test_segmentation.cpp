@@ -479,3 +479,62 @@ TEST(Segmentation, GlobalContinuityPairsTheArmsThatContinueEachOther) {
     // Where the tangent at the branch point misleads.
     EXPECT_GT(tangent_wrong, 0);
 }
+
+TEST(Segmentation, SquareEndsArePrunedBeforeSegmenting) {
+    // A bar with square ends: Eq. 3.5 at s = 1.2 keeps a branch to each
+    // corner (two branch points); the extra pruning at sqrt 2 removes them.
+    const Mask m = rect_mask(240, 60, 10, 10, 230, 50);
+    DigitizeOptions plain;
+    plain.pipeline.threads = 1;
+    plain.pipeline.skeleton.square_end_s = 0;
+    const auto before = digitize_image(padded_image(m), plain);
+    const auto after = digitize(m);
+    auto branch_points = [](const ShapeDesign& s) {
+        return std::count_if(s.nodes.begin(), s.nodes.end(), [](const DesignNode& n) {
+            return n.kind == NodeKind::branch && !n.curves.empty();
+        });
+    };
+    EXPECT_EQ(branch_points(only_shape(before)), 2);
+    EXPECT_EQ(branch_points(only_shape(after)), 0);
+    EXPECT_GT(only_shape(before).segment_boundaries.size(), 0u);
+    EXPECT_EQ(only_shape(after).segment_boundaries.size(), 0u);
+    EXPECT_EQ(only_shape(after).regions.size(), 1u);
+}
+
+TEST(Segmentation, PartlyFilledDiskTableIsResolvedClusterByCluster) {
+    // One shape with a crossing (two branch points in each other's disks)
+    // and, far from it, a T-junction (one branch point on its own).
+    const Mask m = strokes(420, 200, {{{20, 100}, {400, 100}}, {{60, 20}, {140, 180}}, {{300, 100}, {300, 185}}}, 22);
+    const auto r = digitize(m);
+    const auto& s = only_shape(r);
+    expect_clean(r);
+    ASSERT_EQ(s.clusters.size(), 1u);
+    EXPECT_EQ(s.clusters[0].nodes.size(), 2u);
+    // The lone branch point merges its bar halves and cuts the stem.
+    int lone_cuts = 0, cluster_cuts = 0;
+    for (const auto& sb : s.segment_boundaries) (sb.cluster < 0 ? lone_cuts : cluster_cuts) += 1;
+    EXPECT_EQ(lone_cuts, 1);
+    EXPECT_EQ(cluster_cuts, 2);
+    EXPECT_EQ(s.merges.size(), 1u);
+    EXPECT_EQ(region_at(s, {250, 100}), region_at(s, {390, 100}));
+    EXPECT_NE(region_at(s, {300, 180}), region_at(s, {390, 100}));
+}
+
+TEST(Segmentation, RegionsKnowTheirCutsAndNeighbours) {
+    const Mask m = strokes(200, 200, {{{20, 30}, {180, 30}}, {{100, 30}, {100, 180}}}, 24);
+    const auto r = digitize(m);
+    const auto& s = only_shape(r);
+    ASSERT_EQ(s.regions.size(), 2u);
+    ASSERT_EQ(s.segment_boundaries.size(), 1u);
+    for (const auto& reg : s.regions) {
+        EXPECT_EQ(reg.neighbours, std::vector<int>{1 - reg.id});
+        EXPECT_EQ(reg.segment_boundaries, std::vector<int>{0});
+        EXPECT_FALSE(reg.skeleton_curves.empty());
+        ASSERT_EQ(reg.outline.size(), 1u);  // no holes
+        // The outline's area (pixel corners) is the region's pixel count.
+        double a2 = 0;
+        const auto& o = reg.outline[0];
+        for (size_t i = 0; i < o.size(); ++i) a2 += cross(o[i], o[(i + 1) % o.size()]);
+        EXPECT_NEAR(std::abs(a2) / 2, double(reg.area), 1e-9);
+    }
+}
