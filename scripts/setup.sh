@@ -2,7 +2,8 @@
 # Installs the Debian packages satinflow needs to build and test (skips what is there).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libpng-dev nlohmann-json3-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-liberation)
+          libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-liberation
+          python3-jsonschema)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

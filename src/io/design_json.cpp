@@ -1,0 +1,762 @@
+// Design file writer and reader. The writer maps every field of design.hpp to
+// a key of the same name (except where docs/design-json.md says otherwise);
+// nlohmann::json keeps object keys sorted and prints doubles in a form that
+// parses back to the same bits, so the dump depends on the design alone.
+//
+// The reader walks the expected structure only, checks each value's type and
+// range before using it, and checks each id against the size of the array it
+// refers to, so every id in a Design it returns can be used as an index.
+#include "io/design_json.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <string_view>
+
+#include "io/atomic_file.hpp"
+#include "satinflow/error.hpp"
+
+namespace satinflow {
+
+using nlohmann::json;
+
+// ------------------------------------------------------------------ names
+
+namespace {
+
+const char* node_kind_name(NodeKind k) { return k == NodeKind::branch ? "branch" : "end"; }
+
+const char* end_on_name(EndOn on) {
+    return on == EndOn::segment_boundary ? "segment_boundary" : "boundary_curve";
+}
+
+const char* line_kind_name(DirectionLineKind k) {
+    switch (k) {
+        case DirectionLineKind::skeleton_curve: return "skeleton_curve";
+        case DirectionLineKind::segment_boundary: return "segment_boundary";
+        case DirectionLineKind::joint: return "joint";
+        case DirectionLineKind::no_skeleton: return "no_skeleton";
+        case DirectionLineKind::region_fill: return "region_fill";
+    }
+    return "skeleton_curve";
+}
+
+const char* continuity_name(ContinuityRule r) {
+    return r == ContinuityRule::tangent ? "tangent" : "global";
+}
+
+// ------------------------------------------------------------------ writer
+
+// A double as it is; null for non-finite values, which JSON cannot hold.
+json number(double v) {
+    if (!std::isfinite(v)) return nullptr;
+    return v;
+}
+
+json vec_json(Vec2 v) { return json::array({number(v.x), number(v.y)}); }
+
+json bezier_json(const Bezier& b) {
+    json a = json::array();
+    for (const Vec2& p : b.p) a.push_back(vec_json(p));
+    return a;
+}
+
+json end_json(const LineEnd& e) {
+    return json{{"on", end_on_name(e.on)},
+                {"id", e.id},
+                {"t", number(e.t)},
+                {"x", number(e.pos.x)},
+                {"y", number(e.pos.y)}};
+}
+
+// Row-major runs of equal labels; a run may continue into the next row.
+json labels_json(const ShapeDesign& s) {
+    json runs = json::array();
+    size_t k = 0;
+    while (k < s.labels.size()) {
+        size_t start = k;
+        while (k < s.labels.size() && s.labels[k] == s.labels[start]) ++k;
+        runs.push_back(json::array({s.labels[start], k - start}));
+    }
+    return json{{"origin", json::array({s.origin.x, s.origin.y})},
+                {"width", s.width},
+                {"height", s.height},
+                {"runs", std::move(runs)}};
+}
+
+json shape_json(const ShapeDesign& s) {
+    json contours = json::array();
+    for (const DesignContour& c : s.contours)
+        contours.push_back(json{{"hole", c.hole}, {"curves", c.curves}});
+
+    json boundary_curves = json::array();
+    for (const DesignBoundaryCurve& bc : s.boundary_curves)
+        boundary_curves.push_back(
+            json{{"id", bc.id}, {"contour", bc.contour}, {"control_points", bezier_json(bc.bezier)}});
+
+    json nodes = json::array();
+    for (const DesignNode& n : s.nodes)
+        nodes.push_back(json{{"id", n.id},
+                             {"kind", node_kind_name(n.kind)},
+                             {"position", vec_json(n.position)},
+                             {"radius", number(n.radius)},
+                             {"curves", n.curves}});
+
+    json skeleton_curves = json::array();
+    for (const DesignSkeletonCurve& sc : s.skeleton_curves)
+        skeleton_curves.push_back(json{{"id", sc.id},
+                                       {"chain", sc.chain},
+                                       {"control_points", bezier_json(sc.bezier)},
+                                       {"from", sc.from},
+                                       {"to", sc.to},
+                                       {"radius_from", number(sc.radius_from)},
+                                       {"radius_to", number(sc.radius_to)},
+                                       {"length", number(sc.length)}});
+
+    json merges = json::array();
+    for (const CurveMerge& m : s.merges)
+        merges.push_back(json{{"node", m.node}, {"curve_a", m.curve_a}, {"curve_b", m.curve_b}});
+
+    json clusters = json::array();
+    for (const BranchCluster& c : s.clusters) clusters.push_back(json{{"id", c.id}, {"nodes", c.nodes}});
+
+    json segment_boundaries = json::array();
+    for (const SegmentBoundary& sb : s.segment_boundaries)
+        segment_boundaries.push_back(json{{"id", sb.id},
+                                          {"node", sb.node},
+                                          {"cluster", sb.cluster},
+                                          {"skeleton_curve", sb.skeleton_curve},
+                                          {"skeleton_t", number(sb.skeleton_t)},
+                                          {"skeleton_point", vec_json(sb.skeleton_point)},
+                                          {"a", end_json(sb.a)},
+                                          {"b", end_json(sb.b)}});
+
+    json direction_lines = json::array();
+    for (const DirectionLine& dl : s.direction_lines)
+        direction_lines.push_back(json{{"id", dl.id},
+                                       {"kind", line_kind_name(dl.kind)},
+                                       {"region", dl.region},
+                                       {"skeleton_curve", dl.skeleton_curve},
+                                       {"skeleton_t", number(dl.skeleton_t)},
+                                       {"anchor", vec_json(dl.anchor)},
+                                       {"a", end_json(dl.a)},
+                                       {"b", end_json(dl.b)}});
+
+    json regions = json::array();
+    for (const Region& r : s.regions) {
+        json outline = json::array();
+        for (const auto& loop : r.outline) {
+            json points = json::array();
+            for (const Vec2& p : loop) points.push_back(vec_json(p));
+            outline.push_back(std::move(points));
+        }
+        regions.push_back(json{{"id", r.id},
+                               {"area", r.area},
+                               {"outline", std::move(outline)},
+                               {"skeleton_curves", r.skeleton_curves},
+                               {"segment_boundaries", r.segment_boundaries},
+                               {"neighbours", r.neighbours},
+                               {"direction_lines", r.direction_lines}});
+    }
+
+    return json{{"index", s.index},
+                {"area", s.area},
+                {"holes", s.holes},
+                {"skeleton_vanished", s.skeleton_vanished},
+                {"contours", std::move(contours)},
+                {"boundary_curves", std::move(boundary_curves)},
+                {"nodes", std::move(nodes)},
+                {"skeleton_curves", std::move(skeleton_curves)},
+                {"merges", std::move(merges)},
+                {"clusters", std::move(clusters)},
+                {"segment_boundaries", std::move(segment_boundaries)},
+                {"direction_lines", std::move(direction_lines)},
+                {"regions", std::move(regions)},
+                {"labels", labels_json(s)}};
+}
+
+}  // namespace
+
+json design_to_json(const Design& d) {
+    const SkeletonOptions& so = d.skeleton_options;
+    const DesignOptions& o = d.options;
+    json shapes = json::array();
+    for (const ShapeDesign& s : d.shapes) shapes.push_back(shape_json(s));
+    return json{{"format", "satinflow-design"},
+                {"version", design_json_version},
+                {"units", "px"},
+                {"px_per_mm", number(d.px_per_mm)},
+                {"scale", number(d.scale)},
+                {"source", d.source},
+                {"image", json{{"width", d.image_width}, {"height", d.image_height}}},
+                {"working", json{{"width", d.working_width}, {"height", d.working_height}}},
+                {"skeleton_options", json{{"T", number(so.T)},
+                                          {"linear", so.linear},
+                                          {"s", number(so.s)},
+                                          {"vector_T", number(so.vector_T)},
+                                          {"mapping", so.mapping},
+                                          {"square_end_s", number(so.square_end_s)}}},
+                {"design_options", json{{"continuity", continuity_name(o.continuity)},
+                                        {"long_curve_px", number(o.long_curve_px)},
+                                        {"long_cut_curve_px", number(o.long_cut_curve_px)},
+                                        {"joint_angle_deg", number(o.joint_angle_deg)}}},
+                {"shapes", std::move(shapes)}};
+}
+
+// ------------------------------------------------------------------ reader
+
+namespace {
+
+constexpr int64_t int_max = std::numeric_limits<int>::max();
+constexpr int64_t int_min = std::numeric_limits<int>::min();
+
+// Makes text from the document or a path safe for a one-line message:
+// control characters become '?', and long text is cut (at a character
+// boundary, so UTF-8 stays whole).
+std::string printable(std::string_view s, size_t max_len = 40) {
+    size_t cut = s.size();
+    if (cut > max_len) {
+        cut = max_len;
+        while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xc0) == 0x80) --cut;
+    }
+    std::string out;
+    for (char c : s.substr(0, cut)) {
+        const auto u = static_cast<unsigned char>(c);
+        out += (u < 0x20 || u == 0x7f) ? '?' : c;
+    }
+    if (cut < s.size()) out += "...";
+    return out;
+}
+
+[[noreturn]] void fail_message(const std::string& what) {
+    throw InputError("design file: " + printable(what, 400));
+}
+
+// Where an item sits in the document: a chain of keys and indices on the
+// stack, spelled out ("shapes[0].nodes[2].id") only when there is an error.
+struct Where {
+    const Where* parent = nullptr;
+    std::string_view key;  // empty: an array index
+    size_t index = 0;
+
+    Where() = default;
+    Where(const Where& p, std::string_view k) : parent(&p), key(k) {}
+    Where(const Where& p, size_t i) : parent(&p), index(i) {}
+
+    std::string str() const {
+        if (!parent) return "";
+        std::string s = parent->str();
+        if (!key.empty()) {
+            if (!s.empty()) s += '.';
+            s += printable(key);
+        } else {
+            s += '[' + std::to_string(index) + ']';
+        }
+        return s;
+    }
+};
+
+[[noreturn]] void fail(const Where& w, const std::string& what) {
+    const std::string at = w.str();
+    fail_message((at.empty() ? std::string("document") : at) + " " + what);
+}
+
+// The value of a key that expect_object has checked to be there.
+const json& field(const json& j, const char* key) { return *j.find(key); }
+
+// j must be an object with exactly these keys.
+void expect_object(const json& j, const Where& w, std::initializer_list<const char*> keys) {
+    if (!j.is_object()) fail(w, "must be an object");
+    for (const char* k : keys)
+        if (!j.contains(k)) fail(Where(w, k), "missing");
+    if (j.size() == keys.size()) return;
+    for (const auto& item : j.items()) {
+        bool known = false;
+        for (const char* k : keys) known = known || item.key() == k;
+        if (!known)
+            fail(Where(w, item.key().empty() ? std::string_view("\"\"") : item.key()),
+                 "is not a known key");
+    }
+}
+
+const json& array_of(const json& j, const Where& w) {
+    if (!j.is_array()) fail(w, "must be an array");
+    return j;
+}
+
+int64_t get_integer(const json& j, const Where& w, int64_t lo, int64_t hi) {
+    if (!j.is_number_integer()) fail(w, "must be an integer");
+    if (j.is_number_unsigned()) {
+        const uint64_t u = j.get<uint64_t>();
+        if (hi < 0 || u > uint64_t(hi)) fail(w, "out of range");
+        return int64_t(u);
+    }
+    const int64_t v = j.get<int64_t>();
+    if (v < lo || v > hi) fail(w, "out of range");
+    return v;
+}
+
+int get_int(const json& j, const Where& w, int64_t lo = int_min, int64_t hi = int_max) {
+    return int(get_integer(j, w, lo, hi));
+}
+
+// An id referring to one of `count` items; -1 too where `none` allows it.
+int get_ref(const json& j, const Where& w, size_t count, bool none = false) {
+    return get_int(j, w, none ? -1 : 0, int64_t(count) - 1);
+}
+
+// An object's own id: its index in its array.
+int get_own_id(const json& j, const Where& w, size_t index) {
+    const int id = get_int(j, w);
+    if (id < 0 || size_t(id) != index) fail(w, "must equal its index " + std::to_string(index));
+    return id;
+}
+
+double get_number(const json& j, const Where& w) {
+    if (!j.is_number()) fail(w, "must be a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(w, "must be a finite number");
+    return v;
+}
+
+bool get_bool(const json& j, const Where& w) {
+    if (!j.is_boolean()) fail(w, "must be true or false");
+    return j.get<bool>();
+}
+
+const std::string& get_string(const json& j, const Where& w) {
+    if (!j.is_string()) fail(w, "must be a string");
+    return j.get_ref<const std::string&>();
+}
+
+// Index of the string in `names`.
+template <size_t N>
+size_t get_enum(const json& j, const Where& w, const char* const (&names)[N]) {
+    if (j.is_string()) {
+        const std::string& s = j.get_ref<const std::string&>();
+        for (size_t k = 0; k < N; ++k)
+            if (s == names[k]) return k;
+    }
+    std::string list;
+    for (size_t k = 0; k < N; ++k) list += std::string(k ? ", \"" : "\"") + names[k] + "\"";
+    fail(w, "must be one of " + list);
+}
+
+Vec2 get_vec(const json& j, const Where& w) {
+    if (!j.is_array() || j.size() != 2) fail(w, "must be [x, y]");
+    return {get_number(j[0], Where(w, size_t(0))), get_number(j[1], Where(w, size_t(1)))};
+}
+
+Bezier get_bezier(const json& j, const Where& w) {
+    if (!j.is_array() || j.size() != 4) fail(w, "must be 4 points [x, y]");
+    Bezier b;
+    for (size_t k = 0; k < 4; ++k) b.p[k] = get_vec(j[k], Where(w, k));
+    return b;
+}
+
+std::vector<int> get_refs(const json& j, const Where& w, size_t count) {
+    array_of(j, w);
+    std::vector<int> out;
+    out.reserve(j.size());
+    for (size_t k = 0; k < j.size(); ++k) out.push_back(get_ref(j[k], Where(w, k), count));
+    return out;
+}
+
+// The number of items of each array of a shape, known before any item is
+// read so that ids can be checked as they come.
+struct Counts {
+    size_t contours, boundary_curves, nodes, skeleton_curves, clusters, segment_boundaries,
+        direction_lines, regions;
+};
+
+size_t count_of(const json& shape, const Where& w, const char* key) {
+    const json& a = array_of(field(shape, key), Where(w, key));
+    // Ids are ints: more items than an int can count cannot be referred to.
+    if (a.size() > size_t(int_max)) fail(Where(w, key), "has too many items");
+    return a.size();
+}
+
+LineEnd get_end(const json& j, const Where& w, const Counts& n) {
+    expect_object(j, w, {"on", "id", "t", "x", "y"});
+    static const char* const names[] = {"boundary_curve", "segment_boundary"};
+    LineEnd e;
+    e.on = get_enum(field(j, "on"), Where(w, "on"), names) ? EndOn::segment_boundary
+                                                           : EndOn::boundary_curve;
+    e.id = get_ref(field(j, "id"), Where(w, "id"),
+                   e.on == EndOn::boundary_curve ? n.boundary_curves : n.segment_boundaries);
+    e.t = get_number(field(j, "t"), Where(w, "t"));
+    e.pos = {get_number(field(j, "x"), Where(w, "x")), get_number(field(j, "y"), Where(w, "y"))};
+    return e;
+}
+
+// The label image: sizes and run totals are checked before the labels are
+// allocated, so a small file cannot ask for a large allocation beyond
+// design_max_label_pixels.
+void read_labels(const json& j, const Where& w, size_t regions, ShapeDesign& s) {
+    expect_object(j, w, {"origin", "width", "height", "runs"});
+    const json& o = field(j, "origin");
+    const Where wo(w, "origin");
+    if (!o.is_array() || o.size() != 2) fail(wo, "must be [x, y]");
+    s.origin = {get_int(o[0], Where(wo, size_t(0))), get_int(o[1], Where(wo, size_t(1)))};
+    s.width = get_int(field(j, "width"), Where(w, "width"), 0);
+    s.height = get_int(field(j, "height"), Where(w, "height"), 0);
+    const int64_t total = int64_t(s.width) * s.height;
+    if (total > design_max_label_pixels)
+        fail(w, "width * height is over " + std::to_string(design_max_label_pixels));
+
+    const Where wr(w, "runs");
+    const json& runs = array_of(field(j, "runs"), wr);
+    int64_t sum = 0;
+    for (size_t k = 0; k < runs.size(); ++k) {
+        const Where wk(wr, k);
+        const json& run = runs[k];
+        if (!run.is_array() || run.size() != 2) fail(wk, "must be [label, count]");
+        get_ref(run[0], Where(wk, size_t(0)), regions, true);
+        const int64_t count = get_integer(run[1], Where(wk, size_t(1)), 1, total - sum);
+        sum += count;
+    }
+    if (sum != total)
+        fail(wr,
+             "cover " + std::to_string(sum) + " pixels, not width * height = " + std::to_string(total));
+    s.labels.reserve(size_t(total));
+    for (const json& run : runs)
+        s.labels.insert(s.labels.end(), size_t(run[1].get<int64_t>()), run[0].get<int32_t>());
+}
+
+ShapeDesign read_shape(const json& j, const Where& w, size_t index) {
+    expect_object(j, w,
+                  {"index", "area", "holes", "skeleton_vanished", "contours", "boundary_curves", "nodes",
+                   "skeleton_curves", "merges", "clusters", "segment_boundaries", "direction_lines",
+                   "regions", "labels"});
+    Counts n{};
+    n.contours = count_of(j, w, "contours");
+    n.boundary_curves = count_of(j, w, "boundary_curves");
+    n.nodes = count_of(j, w, "nodes");
+    n.skeleton_curves = count_of(j, w, "skeleton_curves");
+    count_of(j, w, "merges");
+    n.clusters = count_of(j, w, "clusters");
+    n.segment_boundaries = count_of(j, w, "segment_boundaries");
+    n.direction_lines = count_of(j, w, "direction_lines");
+    n.regions = count_of(j, w, "regions");
+
+    ShapeDesign s;
+    s.index = get_own_id(field(j, "index"), Where(w, "index"), index);
+    s.area = get_integer(field(j, "area"), Where(w, "area"), 0, std::numeric_limits<int64_t>::max());
+    s.holes = get_int(field(j, "holes"), Where(w, "holes"), 0);
+    s.skeleton_vanished = get_bool(field(j, "skeleton_vanished"), Where(w, "skeleton_vanished"));
+
+    {
+        const Where wa(w, "contours");
+        const json& a = field(j, "contours");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            expect_object(a[k], we, {"hole", "curves"});
+            DesignContour c;
+            c.hole = get_bool(field(a[k], "hole"), Where(we, "hole"));
+            c.curves = get_refs(field(a[k], "curves"), Where(we, "curves"), n.boundary_curves);
+            s.contours.push_back(std::move(c));
+        }
+    }
+    {
+        const Where wa(w, "boundary_curves");
+        const json& a = field(j, "boundary_curves");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            expect_object(a[k], we, {"id", "contour", "control_points"});
+            DesignBoundaryCurve bc;
+            bc.id = get_own_id(field(a[k], "id"), Where(we, "id"), k);
+            bc.contour = get_ref(field(a[k], "contour"), Where(we, "contour"), n.contours);
+            bc.bezier = get_bezier(field(a[k], "control_points"), Where(we, "control_points"));
+            s.boundary_curves.push_back(bc);
+        }
+    }
+    {
+        static const char* const kinds[] = {"end", "branch"};
+        const Where wa(w, "nodes");
+        const json& a = field(j, "nodes");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            expect_object(a[k], we, {"id", "kind", "position", "radius", "curves"});
+            DesignNode nd;
+            nd.id = get_own_id(field(a[k], "id"), Where(we, "id"), k);
+            nd.kind = get_enum(field(a[k], "kind"), Where(we, "kind"), kinds) ? NodeKind::branch
+                                                                              : NodeKind::end;
+            nd.position = get_vec(field(a[k], "position"), Where(we, "position"));
+            nd.radius = get_number(field(a[k], "radius"), Where(we, "radius"));
+            nd.curves = get_refs(field(a[k], "curves"), Where(we, "curves"), n.skeleton_curves);
+            s.nodes.push_back(std::move(nd));
+        }
+    }
+    {
+        const Where wa(w, "skeleton_curves");
+        const json& a = field(j, "skeleton_curves");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            const json& e = a[k];
+            expect_object(
+                e, we,
+                {"id", "chain", "control_points", "from", "to", "radius_from", "radius_to", "length"});
+            DesignSkeletonCurve sc;
+            sc.id = get_own_id(field(e, "id"), Where(we, "id"), k);
+            // Chains live in the skeleton file, not here: no count to check against.
+            sc.chain = get_int(field(e, "chain"), Where(we, "chain"), -1);
+            sc.bezier = get_bezier(field(e, "control_points"), Where(we, "control_points"));
+            sc.from = get_ref(field(e, "from"), Where(we, "from"), n.nodes, true);
+            sc.to = get_ref(field(e, "to"), Where(we, "to"), n.nodes, true);
+            sc.radius_from = get_number(field(e, "radius_from"), Where(we, "radius_from"));
+            sc.radius_to = get_number(field(e, "radius_to"), Where(we, "radius_to"));
+            sc.length = get_number(field(e, "length"), Where(we, "length"));
+            s.skeleton_curves.push_back(sc);
+        }
+    }
+    {
+        const Where wa(w, "merges");
+        const json& a = field(j, "merges");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            expect_object(a[k], we, {"node", "curve_a", "curve_b"});
+            CurveMerge m;
+            m.node = get_ref(field(a[k], "node"), Where(we, "node"), n.nodes);
+            m.curve_a = get_ref(field(a[k], "curve_a"), Where(we, "curve_a"), n.skeleton_curves);
+            m.curve_b = get_ref(field(a[k], "curve_b"), Where(we, "curve_b"), n.skeleton_curves);
+            s.merges.push_back(m);
+        }
+    }
+    {
+        const Where wa(w, "clusters");
+        const json& a = field(j, "clusters");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            expect_object(a[k], we, {"id", "nodes"});
+            BranchCluster c;
+            c.id = get_own_id(field(a[k], "id"), Where(we, "id"), k);
+            c.nodes = get_refs(field(a[k], "nodes"), Where(we, "nodes"), n.nodes);
+            s.clusters.push_back(std::move(c));
+        }
+    }
+    {
+        const Where wa(w, "segment_boundaries");
+        const json& a = field(j, "segment_boundaries");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            const json& e = a[k];
+            expect_object(
+                e, we,
+                {"id", "node", "cluster", "skeleton_curve", "skeleton_t", "skeleton_point", "a", "b"});
+            SegmentBoundary sb;
+            sb.id = get_own_id(field(e, "id"), Where(we, "id"), k);
+            sb.node = get_ref(field(e, "node"), Where(we, "node"), n.nodes);
+            sb.cluster = get_ref(field(e, "cluster"), Where(we, "cluster"), n.clusters, true);
+            sb.skeleton_curve =
+                get_ref(field(e, "skeleton_curve"), Where(we, "skeleton_curve"), n.skeleton_curves);
+            sb.skeleton_t = get_number(field(e, "skeleton_t"), Where(we, "skeleton_t"));
+            sb.skeleton_point = get_vec(field(e, "skeleton_point"), Where(we, "skeleton_point"));
+            sb.a = get_end(field(e, "a"), Where(we, "a"), n);
+            sb.b = get_end(field(e, "b"), Where(we, "b"), n);
+            s.segment_boundaries.push_back(sb);
+        }
+    }
+    {
+        static const char* const kinds[] = {"skeleton_curve", "segment_boundary", "joint", "no_skeleton",
+                                            "region_fill"};
+        static_assert(int(DirectionLineKind::region_fill) == 4);
+        const Where wa(w, "direction_lines");
+        const json& a = field(j, "direction_lines");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            const json& e = a[k];
+            expect_object(e, we,
+                          {"id", "kind", "region", "skeleton_curve", "skeleton_t", "anchor", "a", "b"});
+            DirectionLine dl;
+            dl.id = get_own_id(field(e, "id"), Where(we, "id"), k);
+            dl.kind = DirectionLineKind(get_enum(field(e, "kind"), Where(we, "kind"), kinds));
+            dl.region = get_ref(field(e, "region"), Where(we, "region"), n.regions);
+            dl.skeleton_curve = get_ref(field(e, "skeleton_curve"), Where(we, "skeleton_curve"),
+                                        n.skeleton_curves, true);
+            dl.skeleton_t = get_number(field(e, "skeleton_t"), Where(we, "skeleton_t"));
+            dl.anchor = get_vec(field(e, "anchor"), Where(we, "anchor"));
+            dl.a = get_end(field(e, "a"), Where(we, "a"), n);
+            dl.b = get_end(field(e, "b"), Where(we, "b"), n);
+            s.direction_lines.push_back(dl);
+        }
+    }
+    {
+        const Where wa(w, "regions");
+        const json& a = field(j, "regions");
+        for (size_t k = 0; k < a.size(); ++k) {
+            const Where we(wa, k);
+            const json& e = a[k];
+            expect_object(e, we,
+                          {"id", "area", "outline", "skeleton_curves", "segment_boundaries",
+                           "neighbours", "direction_lines"});
+            Region r;
+            r.id = get_own_id(field(e, "id"), Where(we, "id"), k);
+            r.area =
+                get_integer(field(e, "area"), Where(we, "area"), 0, std::numeric_limits<int64_t>::max());
+            const Where wo(we, "outline");
+            const json& loops = array_of(field(e, "outline"), wo);
+            r.outline.reserve(loops.size());
+            for (size_t l = 0; l < loops.size(); ++l) {
+                const Where wl(wo, l);
+                const json& loop = array_of(loops[l], wl);
+                std::vector<Vec2> points;
+                points.reserve(loop.size());
+                for (size_t p = 0; p < loop.size(); ++p)
+                    points.push_back(get_vec(loop[p], Where(wl, p)));
+                r.outline.push_back(std::move(points));
+            }
+            r.skeleton_curves =
+                get_refs(field(e, "skeleton_curves"), Where(we, "skeleton_curves"), n.skeleton_curves);
+            r.segment_boundaries = get_refs(field(e, "segment_boundaries"),
+                                            Where(we, "segment_boundaries"), n.segment_boundaries);
+            r.neighbours = get_refs(field(e, "neighbours"), Where(we, "neighbours"), n.regions);
+            r.direction_lines =
+                get_refs(field(e, "direction_lines"), Where(we, "direction_lines"), n.direction_lines);
+            s.regions.push_back(std::move(r));
+        }
+    }
+    read_labels(field(j, "labels"), Where(w, "labels"), n.regions, s);
+    return s;
+}
+
+Design read_design(const json& j) {
+    const Where root;
+    if (!j.is_object()) fail(root, "must be a JSON object");
+    // Format and version first, so that another kind of file is named as such
+    // rather than by its first missing key.
+    if (!j.contains("format") || !j["format"].is_string() || j["format"] != "satinflow-design")
+        fail_message("format must be \"satinflow-design\"");
+    if (!j.contains("version")) fail(Where(root, "version"), "missing");
+    if (!j["version"].is_number_integer() || j["version"] != design_json_version)
+        fail_message("version " +
+                     printable(j["version"].dump(-1, ' ', true, json::error_handler_t::replace)) +
+                     " is not supported (this satinflow reads version " +
+                     std::to_string(design_json_version) + ")");
+    expect_object(j, root,
+                  {"format", "version", "units", "px_per_mm", "scale", "source", "image", "working",
+                   "skeleton_options", "design_options", "shapes"});
+    if (field(j, "units") != "px") fail(Where(root, "units"), "must be \"px\"");
+
+    Design d;
+    d.px_per_mm = get_number(field(j, "px_per_mm"), Where(root, "px_per_mm"));
+    if (d.px_per_mm <= 0) fail(Where(root, "px_per_mm"), "must be positive");
+    d.scale = get_number(field(j, "scale"), Where(root, "scale"));
+    if (d.scale <= 0) fail(Where(root, "scale"), "must be positive");
+    d.source = get_string(field(j, "source"), Where(root, "source"));
+
+    const Where wi(root, "image");
+    expect_object(field(j, "image"), wi, {"width", "height"});
+    d.image_width = get_int(field(field(j, "image"), "width"), Where(wi, "width"), 0);
+    d.image_height = get_int(field(field(j, "image"), "height"), Where(wi, "height"), 0);
+    const Where ww(root, "working");
+    expect_object(field(j, "working"), ww, {"width", "height"});
+    d.working_width = get_int(field(field(j, "working"), "width"), Where(ww, "width"), 0);
+    d.working_height = get_int(field(field(j, "working"), "height"), Where(ww, "height"), 0);
+
+    const Where wso(root, "skeleton_options");
+    const json& so = field(j, "skeleton_options");
+    expect_object(so, wso, {"T", "linear", "s", "vector_T", "mapping", "square_end_s"});
+    d.skeleton_options.T = get_number(field(so, "T"), Where(wso, "T"));
+    d.skeleton_options.linear = get_bool(field(so, "linear"), Where(wso, "linear"));
+    d.skeleton_options.s = get_number(field(so, "s"), Where(wso, "s"));
+    d.skeleton_options.vector_T = get_number(field(so, "vector_T"), Where(wso, "vector_T"));
+    d.skeleton_options.mapping = get_bool(field(so, "mapping"), Where(wso, "mapping"));
+    d.skeleton_options.square_end_s = get_number(field(so, "square_end_s"), Where(wso, "square_end_s"));
+
+    const Where wdo(root, "design_options");
+    const json& dop = field(j, "design_options");
+    expect_object(dop, wdo, {"continuity", "long_curve_px", "long_cut_curve_px", "joint_angle_deg"});
+    static const char* const rules[] = {"global", "tangent"};
+    d.options.continuity = get_enum(field(dop, "continuity"), Where(wdo, "continuity"), rules)
+                               ? ContinuityRule::tangent
+                               : ContinuityRule::global;
+    d.options.long_curve_px = get_number(field(dop, "long_curve_px"), Where(wdo, "long_curve_px"));
+    d.options.long_cut_curve_px =
+        get_number(field(dop, "long_cut_curve_px"), Where(wdo, "long_cut_curve_px"));
+    d.options.joint_angle_deg = get_number(field(dop, "joint_angle_deg"), Where(wdo, "joint_angle_deg"));
+
+    const Where wsh(root, "shapes");
+    const json& shapes = array_of(field(j, "shapes"), wsh);
+    // Each label image is limited; so are all together, before any is
+    // allocated, so that many shapes cannot add up to an unbounded amount.
+    // Ill-typed sizes are left to read_labels to report.
+    int64_t label_pixels = 0;
+    for (const json& shape : shapes) {
+        if (!shape.is_object() || !shape.contains("labels") || !shape["labels"].is_object()) continue;
+        const json& l = shape["labels"];
+        if (!l.contains("width") || !l.contains("height") || !l["width"].is_number_integer() ||
+            !l["height"].is_number_integer())
+            continue;
+        const int64_t w = l["width"].get<int64_t>(), h = l["height"].get<int64_t>();
+        if (w < 0 || h < 0 || w > int_max || h > int_max) continue;
+        label_pixels += std::min(w * h, design_max_label_pixels + 1);
+        if (label_pixels > design_max_total_label_pixels)
+            fail(wsh, "label images together are over " + std::to_string(design_max_total_label_pixels) +
+                          " pixels");
+    }
+    d.shapes.reserve(shapes.size());
+    for (size_t k = 0; k < shapes.size(); ++k)
+        d.shapes.push_back(read_shape(shapes[k], Where(wsh, k), k));
+    return d;
+}
+
+}  // namespace
+
+Design design_from_json(const json& document) {
+    try {
+        return read_design(document);
+    } catch (const json::exception& e) {
+        // Every access is checked first; this only keeps the promise that a
+        // bad file gives InputError should a check have been missed.
+        fail_message(std::string("unexpected content: ") + e.what());
+    }
+}
+
+Design read_design_file(const std::string& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(status)) fail_message(path + " is a directory");
+    const auto too_large = [&] {
+        fail_message(path + " is larger than " + std::to_string(design_max_file_bytes >> 20) + " MiB");
+    };
+    if (std::filesystem::is_regular_file(status)) {
+        const auto size = std::filesystem::file_size(path, ec);
+        if (!ec && size > design_max_file_bytes) too_large();
+    }
+    errno = 0;
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        fail_message("cannot open " + path + (errno ? std::string(": ") + std::strerror(errno) : ""));
+    // Read in pieces up to the limit, so that a device or a pipe without end
+    // is refused too.
+    std::string text;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, size_t(in.gcount()));
+        if (text.size() > design_max_file_bytes) too_large();
+    }
+    if (in.bad()) fail_message("cannot read " + path);
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) {
+        // A parse_error, or out_of_range for a number beyond a double. Keep
+        // nlohmann's description, not its "[json.exception...]" prefix.
+        std::string what = e.what();
+        if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        fail_message(path + " is not JSON: " + what);
+    }
+    return design_from_json(j);
+}
+
+void write_design_file(const std::string& path, const Design& design) {
+    write_file_atomic(path,
+                      design_to_json(design).dump(1, ' ', false, json::error_handler_t::replace) + "\n");
+}
+
+}  // namespace satinflow
