@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "io/design_json.hpp"
 #include "raster/image_io.hpp"
 #include "satinflow/check.hpp"
 #include "satinflow/digitize.hpp"
@@ -34,6 +35,8 @@ Vec2 end_point_of(const ShapeDesign& s, const LineEnd& e) {
 // reports each through gtest).
 void expect_sound(const DigitizeResult& r, const std::string& name) {
     SCOPED_TRACE(name);
+    // The design file reads back to the same design.
+    EXPECT_TRUE(design_from_json(design_to_json(r.design)) == r.design);
     const QualityReport q = check_design(r.design);
     EXPECT_EQ(q.error3_crossings, 0);
     EXPECT_EQ(q.error4_regions_without_lines, 0);

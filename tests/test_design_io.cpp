@@ -27,6 +27,7 @@
 #include "io/design_json.hpp"
 #include "io/design_svg.hpp"
 #include "io/skeleton_svg.hpp"
+#include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
 
 namespace fs = std::filesystem;
@@ -440,6 +441,10 @@ TEST_F(DesignIo, SchemaValidation) {
         << "/usr/bin/python3 lacks jsonschema: run scripts/setup.sh";
 
     write_design_file((dir_ / "good.json").string(), make_design());
+    // And a design the pipeline made.
+    DigitizeOptions options;
+    options.pipeline.threads = 1;
+    write_design_file((dir_ / "real.json").string(), digitize_file((root / "samples" / "B.png").string(), options).design);
     const json example = doc_example();
     ASSERT_TRUE(example.is_object()) << "no example in docs/design-json.md";
     write_file_atomic(dir_ / "example.json", example.dump());
@@ -489,6 +494,7 @@ schema = json.load(open(sys.argv[1]))
 jsonschema.Draft202012Validator.check_schema(schema)
 v = jsonschema.Draft202012Validator(schema)
 v.validate(json.load(open(sys.argv[2] + "/good.json")))
+v.validate(json.load(open(sys.argv[2] + "/real.json")))
 v.validate(json.load(open(sys.argv[2] + "/example.json")))
 for n, line in enumerate(open(sys.argv[2] + "/bad.jsonl")):
     if v.is_valid(json.loads(line)):
