@@ -6,4 +6,5 @@ bash scripts/setup.sh
 bash scripts/build.sh build
 out=${1:-out/sample}
 ./build/satinflow skeleton samples/B.png -o "$out"
+./build/satinflow digitize samples/B.png -o "$out"
 echo "outputs in $out/"
