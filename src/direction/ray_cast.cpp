@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/intersections.hpp"
+#include "segment/segment_boundaries.hpp"
 
 namespace satinflow {
 
@@ -11,15 +12,7 @@ RayCaster::RayCaster(const SkeletonView& view, const CurveIndex& boundary,
                      const std::vector<SegmentBoundary>& segment_boundaries, double search_px)
     : view_(view), boundary_(boundary), sbs_(segment_boundaries), search_px_(search_px) {}
 
-LineEnd RayCaster::nearest_boundary(Vec2 q) const {
-    const CurveHit hit = boundary_.nearest(q);
-    LineEnd e;
-    e.on = EndOn::boundary_curve;
-    e.id = hit.curve;
-    e.t = hit.nearest.t;
-    e.pos = hit.curve >= 0 ? hit.nearest.point : q;
-    return e;
-}
+LineEnd RayCaster::nearest_boundary(Vec2 q) const { return nearest_boundary_end(boundary_, q); }
 
 std::optional<LineEnd> RayCaster::cast(Vec2 p, Vec2 dir) const {
     const double len = norm(dir);

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "io/skeleton_svg.hpp"
+#include "io/svg_writer.hpp"
 
 namespace satinflow {
 
@@ -23,18 +23,6 @@ constexpr std::array<std::string_view, 10> region_palette = {
 
 constexpr std::string_view segment_boundary_colour = "#e00000";
 constexpr std::string_view direction_line_colour = "#0050e0";
-
-class Writer {
-public:
-    Writer& operator<<(std::string_view s) { out_.append(s); return *this; }
-    Writer& operator<<(double v) { out_.append(svg_number(v)); return *this; }
-    Writer& operator<<(int v) { out_.append(std::to_string(v)); return *this; }
-    Writer& point(Vec2 p) { return *this << p.x << " " << p.y; }
-    std::string take() { return std::move(out_); }
-
-private:
-    std::string out_;
-};
 
 // Text for XML character data and attributes: markup characters escaped,
 // control characters and invalid UTF-8 replaced by '?'.
@@ -84,17 +72,8 @@ std::string xml_text(std::string_view s) {
     return out;
 }
 
-void cubic_path(Writer& w, const Bezier& b) {
-    w << "M";
-    w.point(b.p[0]) << " C";
-    for (int k = 1; k < 4; ++k) {
-        if (k > 1) w << " ";
-        w.point(b.p[k]);
-    }
-}
-
 // One closed subpath per outline loop; evenodd makes the holes' loops holes.
-void region_path(Writer& w, int shape, const Region& r) {
+void region_path(SvgWriter& w, int shape, const Region& r) {
     w << "<path id=\"region-" << shape << "-" << r.id << "\" fill=\""
       << region_palette[size_t(std::max(r.id, 0)) % region_palette.size()] << "\" d=\"";
     bool first_loop = true;
@@ -113,7 +92,7 @@ void region_path(Writer& w, int shape, const Region& r) {
     w << "\"><title>region " << r.id << "</title></path>\n";
 }
 
-void straight_path(Writer& w, std::string_view id_prefix, int shape, int id, std::string_view colour,
+void straight_path(SvgWriter& w, std::string_view id_prefix, int shape, int id, std::string_view colour,
                    Vec2 a, Vec2 b, std::string_view title) {
     w << "<path id=\"" << id_prefix << shape << "-" << id << "\" stroke=\"" << colour << "\" d=\"M";
     w.point(a) << " L";
@@ -145,7 +124,7 @@ std::string design_to_svg(const Design& d) {
     const double per = physical ? d.px_per_mm : 1.0;
     const std::string source = xml_text(d.source);
 
-    Writer w;
+    SvgWriter w;
     w << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << W / per << unit
       << "\" height=\"" << H / per << unit << "\" viewBox=\"-0.5 -0.5 " << W << " " << H << "\">\n";
     w << "<title>satinflow design of " << source << "</title>\n";
@@ -166,7 +145,7 @@ std::string design_to_svg(const Design& d) {
     for (const ShapeDesign& s : d.shapes)
         for (const DesignBoundaryCurve& bc : s.boundary_curves) {
             w << "<path id=\"bc-" << s.index << "-" << bc.id << "\" d=\"";
-            cubic_path(w, bc.bezier);
+            w.cubic(bc.bezier);
             w << "\"/>\n";
         }
     w << "</g>\n";
@@ -176,7 +155,7 @@ std::string design_to_svg(const Design& d) {
     for (const ShapeDesign& s : d.shapes)
         for (const DesignSkeletonCurve& sc : s.skeleton_curves) {
             w << "<path id=\"sc-" << s.index << "-" << sc.id << "\" d=\"";
-            cubic_path(w, sc.bezier);
+            w.cubic(sc.bezier);
             w << "\"/>\n";
         }
     w << "</g>\n";

@@ -37,34 +37,10 @@ constexpr std::array<std::string_view, 12> palette = {
     "#f032e6", "#9a6324", "#800000", "#469990", "#808000", "#000075",
 };
 
-// Appends numbers and text to the document.
-class Writer {
-public:
-    Writer& operator<<(std::string_view s) { out_.append(s); return *this; }
-    Writer& operator<<(double v) { out_.append(svg_number(v)); return *this; }
-    Writer& operator<<(int v) { out_.append(std::to_string(v)); return *this; }
-    // "x y" of a point.
-    Writer& point(Vec2 p) { return *this << p.x << " " << p.y; }
-    std::string take() { return std::move(out_); }
-
-private:
-    std::string out_;
-};
-
-// "M p0 C p1 p2 p3" of a cubic.
-void cubic_path(Writer& w, const Bezier& b) {
-    w << "M";
-    w.point(b.p[0]) << " C";
-    for (int k = 1; k < 4; ++k) {
-        if (k > 1) w << " ";
-        w.point(b.p[k]);
-    }
-}
-
 // The shape's pixels as horizontal runs, one subpath per run.
-void shape_layer(Writer& w, const ShapeSkeleton& s) {
+void shape_layer(SvgWriter& w, const ShapeSkeleton& s) {
     const Mask& m = s.mask;
-    Writer d;
+    SvgWriter d;
     bool any = false;
     for (int y = 0; y < m.height; ++y) {
         int x = 0;
@@ -83,7 +59,7 @@ void shape_layer(Writer& w, const ShapeSkeleton& s) {
     w << "<path id=\"shape-" << s.index << "\" d=\"" << d.take() << "\"/>\n";
 }
 
-void skeleton_pixels_layer(Writer& w, const ShapeSkeleton& s) {
+void skeleton_pixels_layer(SvgWriter& w, const ShapeSkeleton& s) {
     if (s.skeleton_pixels.empty()) return;
     w << "<path id=\"sp-" << s.index << "\" d=\"";
     bool first = true;
@@ -95,7 +71,7 @@ void skeleton_pixels_layer(Writer& w, const ShapeSkeleton& s) {
     w << "\"/>\n";
 }
 
-void node_layer(Writer& w, const ShapeSkeleton& s, NodeKind kind, double r) {
+void node_layer(SvgWriter& w, const ShapeSkeleton& s, NodeKind kind, double r) {
     for (const SkeletonNode& n : s.nodes) {
         if (n.kind != kind) continue;
         w << "<circle id=\"node-" << s.index << "-" << n.id << "\" cx=\"" << n.position.x
@@ -113,7 +89,7 @@ std::string skeleton_to_svg(const SkeletonResult& result) {
     const double knot_r = 0.8 * stroke;
     const double node_r = 2.5 * stroke;
 
-    Writer w;
+    SvgWriter w;
     w << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << W
       << "\" height=\"" << H << "\" viewBox=\"0 0 " << W << " " << H << "\">\n";
     w << "<rect id=\"background\" x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H
@@ -132,7 +108,7 @@ std::string skeleton_to_svg(const SkeletonResult& result) {
             const size_t colour = size_t(std::max(bc.id, 0)) % palette.size();
             w << "<path id=\"bc-" << s.index << "-" << bc.id << "\" stroke=\""
               << palette[colour] << "\" d=\"";
-            cubic_path(w, bc.bezier);
+            w.cubic(bc.bezier);
             w << "\"><title>boundary curve " << bc.id << "</title></path>\n";
         }
     }
@@ -154,7 +130,7 @@ std::string skeleton_to_svg(const SkeletonResult& result) {
     for (const ShapeSkeleton& s : result.shapes)
         for (const SkeletonCurve& sc : s.curves) {
             w << "<path id=\"sc-" << s.index << "-" << sc.id << "\" d=\"";
-            cubic_path(w, sc.bezier);
+            w.cubic(sc.bezier);
             w << "\"><title>skeleton curve " << sc.id << "</title></path>\n";
         }
     w << "</g>\n";

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "io/svg_writer.hpp"
 #include "satinflow/pipeline.hpp"
 
 namespace satinflow {
@@ -16,8 +17,5 @@ namespace satinflow {
 // Deterministic: the same result always gives the same bytes.
 std::string skeleton_to_svg(const SkeletonResult& result);
 
-// A number with at most 3 decimals, trailing zeros trimmed, independent of
-// the locale ("-0" is printed as "0").
-std::string svg_number(double v);
 
 }  // namespace satinflow

@@ -93,16 +93,6 @@ std::vector<Vec2> neighbour_features(const SkeletonView& view, const BranchEnd& 
     return pts;
 }
 
-LineEnd boundary_end(const CurveIndex& boundary, Vec2 p) {
-    const CurveHit hit = boundary.nearest(p);
-    LineEnd e;
-    e.on = EndOn::boundary_curve;
-    e.id = hit.curve;
-    e.t = hit.nearest.t;
-    e.pos = hit.curve >= 0 ? hit.nearest.point : p;
-    return e;
-}
-
 // A cut stays inside the shape: no sample farther than 1.5 px from its ends
 // falls on a background pixel.
 bool inside_shape(const SkeletonView& view, Vec2 a, Vec2 b) {
@@ -118,6 +108,16 @@ bool inside_shape(const SkeletonView& view, Vec2 a, Vec2 b) {
 }
 
 }  // namespace
+
+LineEnd nearest_boundary_end(const CurveIndex& boundary, Vec2 p) {
+    const CurveHit hit = boundary.nearest(p);
+    LineEnd e;
+    e.on = EndOn::boundary_curve;
+    e.id = hit.curve;
+    e.t = hit.nearest.t;
+    e.pos = hit.curve >= 0 ? hit.nearest.point : p;
+    return e;
+}
 
 Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex& boundary,
                                       const DesignOptions& options) {
@@ -200,8 +200,8 @@ Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex
         sb.node = r.node;
         sb.cluster = r.cluster;
         sb.skeleton_curve = b.curve;
-        sb.a = boundary_end(boundary, p);
-        sb.b = boundary_end(boundary, q);
+        sb.a = nearest_boundary_end(boundary, p);
+        sb.b = nearest_boundary_end(boundary, q);
         if (sb.a.id < 0 || sb.b.id < 0 || distance(sb.a.pos, sb.b.pos) < 1.0) continue;
         if (!inside_shape(view, sb.a.pos, sb.b.pos)) continue;
         // 4.2.2: the cut's intersection with the unmerged curve, the root

@@ -25,6 +25,10 @@ struct Segmentation {
     std::vector<std::vector<Vec2>> candidates;
 };
 
+// The point on the boundary curves nearest to p as a line end (the
+// closest-curve method of 4.4); id -1 when there are no curves.
+LineEnd nearest_boundary_end(const CurveIndex& boundary, Vec2 p);
+
 // `boundary` indexes the shape's boundary curves by ID.
 Segmentation place_segment_boundaries(const SkeletonView& view, const CurveIndex& boundary,
                                       const DesignOptions& options);

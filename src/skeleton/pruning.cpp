@@ -2,17 +2,66 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "skeleton/skeleton_graph.hpp"
 #include "skeleton/thinning.hpp"
 
 namespace satinflow {
 
+namespace {
+
+// An end branch: a chain from an end point to a junction, and whether it
+// passes Eq. 3.5 with scale s: |ep - bp| <= s r, r^2 = max(D(bp), D(bb)).
+struct EndBranch {
+    int chain = -1;
+    int junction = -1;
+    bool short_enough = false;
+};
+
+std::optional<EndBranch> end_branch(const SkeletonGraph& g, const SkeletonChain& c,
+                                    const std::vector<int32_t>& distance2, int w, double s) {
+    if (c.loop()) return std::nullopt;
+    const auto& a = g.nodes[c.from];
+    const auto& b = g.nodes[c.to];
+    if ((a.kind == NodeKind::end) == (b.kind == NodeKind::end)) return std::nullopt;
+    const bool end_first = a.kind == NodeKind::end;
+    auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
+    const Pixel ep = end_first ? c.pixels.front() : c.pixels.back();
+    const Pixel bp = end_first ? c.pixels.back() : c.pixels.front();
+    const Pixel bb = c.pixels.size() > 2 ? (end_first ? c.pixels[c.pixels.size() - 2] : c.pixels[1]) : bp;
+    const double r = std::sqrt(double(std::max(d2(bp), d2(bb))));
+    return EndBranch{c.id, end_first ? c.to : c.from, distance(ep.vec(), bp.vec()) <= s * r};
+}
+
+// Removes a branch's pixels outside its junction, noting the pixels whose
+// neighbourhood changed (only they can stop being thin).
+void remove_branch(Mask& skel, const SkeletonChain& c, const SkeletonNode& junction, std::vector<int32_t>& touched) {
+    const int w = skel.width;
+    auto touch = [&](Pixel q) {
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = q.x + dx, y = q.y + dy;
+                if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
+                    touched.push_back(y * w + x);
+            }
+    };
+    for (auto& q : junction.pixels) touch(q);
+    for (auto& p : c.pixels) {
+        bool in_junction = false;
+        for (auto& q : junction.pixels) in_junction = in_junction || q == p;
+        if (in_junction) continue;
+        skel.at(p.x, p.y) = 0;
+        touch(p);
+    }
+}
+
+}  // namespace
+
 PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, double s,
                           GraphWorkspace* workspace) {
     PruneStats st;
     const int w = skel.width;
-    auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
     GraphWorkspace local;
     GraphWorkspace* ws = workspace ? workspace : &local;
     while (true) {
@@ -20,32 +69,11 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
         // Candidate end branches per junction.
         std::vector<std::vector<int>> candidates(g.nodes.size());
         for (auto& c : g.chains) {
-            if (c.loop()) continue;
-            const auto& a = g.nodes[c.from];
-            const auto& b = g.nodes[c.to];
-            if ((a.kind == NodeKind::end) == (b.kind == NodeKind::end)) continue;
-            const bool end_first = a.kind == NodeKind::end;
-            const int junction = end_first ? c.to : c.from;
-            const Pixel ep = end_first ? c.pixels.front() : c.pixels.back();
-            const Pixel bp = end_first ? c.pixels.back() : c.pixels.front();
-            const Pixel bb = c.pixels.size() > 2
-                                 ? (end_first ? c.pixels[c.pixels.size() - 2] : c.pixels[1])
-                                 : bp;
-            const double r = std::sqrt(double(std::max(d2(bp), d2(bb))));
-            if (distance(ep.vec(), bp.vec()) <= s * r) candidates[junction].push_back(c.id);
+            const auto eb = end_branch(g, c, distance2, w, s);
+            if (eb && eb->short_enough) candidates[eb->junction].push_back(c.id);
         }
         int removed = 0;
-        // Pixels whose neighbourhood changed: around the removed pixels and
-        // the junctions that lost a branch. Only they can stop being thin.
         std::vector<int32_t> touched;
-        auto touch = [&](Pixel q) {
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int x = q.x + dx, y = q.y + dy;
-                    if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
-                        touched.push_back(y * w + x);
-                }
-        };
         for (size_t j = 0; j < g.nodes.size(); ++j) {
             auto& cand = candidates[j];
             if (cand.empty()) continue;
@@ -61,17 +89,8 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
                 });
                 cand.erase(cand.begin(), cand.begin() + std::min<size_t>(2, cand.size()));
             }
-            if (!cand.empty())
-                for (auto& q : g.nodes[j].pixels) touch(q);
             for (int cid : cand) {
-                const auto& c = g.chains[cid];
-                for (auto& p : c.pixels) {
-                    bool in_junction = false;
-                    for (auto& q : g.nodes[j].pixels) in_junction = in_junction || q == p;
-                    if (in_junction) continue;
-                    skel.at(p.x, p.y) = 0;
-                    touch(p);
-                }
+                remove_branch(skel, g.chains[cid], g.nodes[j], touched);
                 ++removed;
             }
         }
@@ -87,37 +106,12 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
                              GraphWorkspace* workspace) {
     PruneStats st;
     st.sweeps = 1;
-    const int w = skel.width;
-    auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
     GraphWorkspace local;
     SkeletonGraph g = build_skeleton_graph(skel, workspace ? workspace : &local);
-    // End branches per junction, with whether they pass Eq. 3.5 at scale s.
-    struct EndBranch {
-        int chain;
-        bool short_enough;
-    };
     std::vector<std::vector<EndBranch>> branches(g.nodes.size());
-    for (auto& c : g.chains) {
-        if (c.loop()) continue;
-        const auto& a = g.nodes[c.from];
-        const auto& b = g.nodes[c.to];
-        if ((a.kind == NodeKind::end) == (b.kind == NodeKind::end)) continue;
-        const bool end_first = a.kind == NodeKind::end;
-        const Pixel ep = end_first ? c.pixels.front() : c.pixels.back();
-        const Pixel bp = end_first ? c.pixels.back() : c.pixels.front();
-        const Pixel bb = c.pixels.size() > 2 ? (end_first ? c.pixels[c.pixels.size() - 2] : c.pixels[1]) : bp;
-        const double r = std::sqrt(double(std::max(d2(bp), d2(bb))));
-        branches[end_first ? c.to : c.from].push_back({c.id, distance(ep.vec(), bp.vec()) <= s * r});
-    }
+    for (auto& c : g.chains)
+        if (const auto eb = end_branch(g, c, distance2, skel.width, s)) branches[eb->junction].push_back(*eb);
     std::vector<int32_t> touched;
-    auto touch = [&](Pixel q) {
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int x = q.x + dx, y = q.y + dy;
-                if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
-                    touched.push_back(y * w + x);
-            }
-    };
     for (size_t j = 0; j < g.nodes.size(); ++j) {
         auto& eb = branches[j];
         // The two shortest end branches go when both are short and the
@@ -127,15 +121,8 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
             return g.chains[x.chain].pixels.size() < g.chains[y.chain].pixels.size();
         });
         if (!eb[0].short_enough || !eb[1].short_enough) continue;
-        for (auto& q : g.nodes[j].pixels) touch(q);
         for (int k = 0; k < 2; ++k) {
-            for (auto& p : g.chains[eb[k].chain].pixels) {
-                bool in_junction = false;
-                for (auto& q : g.nodes[j].pixels) in_junction = in_junction || q == p;
-                if (in_junction) continue;
-                skel.at(p.x, p.y) = 0;
-                touch(p);
-            }
+            remove_branch(skel, g.chains[eb[k].chain], g.nodes[j], touched);
             ++st.branches_removed;
         }
     }
