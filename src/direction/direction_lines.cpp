@@ -156,6 +156,13 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
         DirectionLine l;
         l.kind = DirectionLineKind::segment_boundary;
         l.anchor = bp;
+        // Its skeleton is the stroke that continues through the branch
+        // point (a merged curve), not the branch the cut takes off.
+        for (const auto& m : seg.merges)
+            if (m.node == sb.node) {
+                l.skeleton_curve = m.curve_a;
+                l.skeleton_t = view.curve_from(m.curve_a) == sb.node ? 0.0 : 1.0;
+            }
         l.a = caster.nearest_boundary(seg.candidates[k][pick]);
         l.b = {EndOn::segment_boundary, sb.id, 0.5, mid};
         if (l.a.id < 0 || distance(l.a.pos, l.b.pos) < 0.5) continue;
