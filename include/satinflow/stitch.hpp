@@ -4,8 +4,9 @@
 // the stitch quality report read it.
 //
 // Coordinates are millimetres in the design's frame: x to the right, y down
-// (as in the image), (0, 0) at the working image's top-left corner. Writers
-// centre the design and flip y where their format needs it.
+// (as in the image), (0, 0) at the centre of the working image's pixel
+// (0, 0), so a design point at p pixels is at p / px_per_mm millimetres.
+// Writers centre the design and flip y where their format needs it.
 #pragma once
 
 #include <cstdint>
