@@ -1,0 +1,207 @@
+// The stitch plan of a design: every region of a shape sewn in turn, each
+// starting near where the last ended (satin column, fill when too wide or
+// not a column, running stitch when too thin); shapes ordered so that each
+// starts near the last one's end, joined by a running stitch when closer
+// than jump_mm, else tied off, trimmed, jumped to and tied in. Lengths are
+// then made legal: long stitches split, stitches under min_stitch_mm
+// dropped (lock stitches excepted).
+#include <algorithm>
+#include <cmath>
+
+#include "satinflow/sew.hpp"
+#include "stitch/column.hpp"
+#include "stitch/fill.hpp"
+#include "stitch/polyline.hpp"
+#include "stitch/satin.hpp"
+
+namespace satinflow {
+namespace {
+
+Vec2 unit(Vec2 v) {
+    const double n = norm(v);
+    return n > 0 ? v / n : Vec2{1, 0};
+}
+
+bool inside(const ShapeDesign& s, Vec2 p) {
+    const int x = int(std::lround(p.x)) - s.origin.x, y = int(std::lround(p.y)) - s.origin.y;
+    return x >= 0 && y >= 0 && x < s.width && y < s.height && s.labels[size_t(y) * s.width + x] >= 0;
+}
+
+// Whether the straight way from a to b stays in the shape.
+bool straight_inside(const ShapeDesign& s, Vec2 a, Vec2 b) {
+    const int n = std::max(1, int(std::ceil(distance(a, b))));
+    for (int k = 0; k <= n; ++k)
+        if (!inside(s, a + (b - a) * (double(k) / n))) return false;
+    return true;
+}
+
+// One region's stitches, starting near `from`.
+NeedlePath sew_region(const ShapeDesign& s, const Region& r, Vec2 from, const StitchOptions& o, double ppm) {
+    const std::optional<Column> col = build_column(s, r);
+    if (col && col->width_px < o.min_satin_width_mm * ppm && !r.outline.empty()) {
+        NeedlePath out;
+        std::vector<Vec2> loop = r.outline[0];
+        loop.push_back(loop.front());
+        for (const Vec2& p : Polyline(loop).running(o.running_stitch_mm * ppm)) out.add(p, StitchRole::running);
+        return out;
+    }
+    if (col && (col->width_px <= o.max_satin_width_mm * ppm || o.wide == WideRegion::split_satin)) {
+        const NeedlePath fwd = sew_column(*col, o, ppm, false);
+        const NeedlePath back = sew_column(*col, o, ppm, true);
+        if (fwd.points.empty()) return back;
+        if (back.points.empty()) return fwd;
+        return distance(fwd.points.front(), from) <= distance(back.points.front(), from) ? fwd : back;
+    }
+    return tatami_fill(r.outline, region_direction(s, r), o, ppm);
+}
+
+// All regions of a shape, each next one the unsewn neighbour (else any
+// unsewn region) whose stitching starts nearest.
+NeedlePath sew_shape(const ShapeDesign& s, Vec2 from, const StitchOptions& o, double ppm) {
+    NeedlePath out;
+    std::vector<char> done(s.regions.size(), 0);
+    Vec2 at = from;
+    int current = -1;
+    for (size_t count = 0; count < s.regions.size(); ++count) {
+        std::vector<int> candidates;
+        if (current >= 0)
+            for (int nb : s.regions[current].neighbours)
+                if (!done[nb]) candidates.push_back(nb);
+        if (candidates.empty())
+            for (size_t k = 0; k < s.regions.size(); ++k)
+                if (!done[k]) candidates.push_back(int(k));
+        int best = -1;
+        NeedlePath best_path;
+        double best_d = 1e300;
+        for (int k : candidates) {
+            NeedlePath p = sew_region(s, s.regions[k], at, o, ppm);
+            if (p.points.empty()) {
+                done[k] = 1;
+                continue;
+            }
+            const double d = distance(p.points.front(), at);
+            if (d < best_d) {
+                best_d = d;
+                best = k;
+                best_path = std::move(p);
+            }
+        }
+        if (best < 0) break;
+        done[best] = 1;
+        current = best;
+        // Travel to it inside the shape, else jump.
+        if (!out.points.empty()) {
+            const Vec2 start = best_path.points.front();
+            if (straight_inside(s, at, start)) {
+                const auto run = Polyline({at, start}).running(o.running_stitch_mm * ppm);
+                for (size_t k = 1; k + 1 < run.size(); ++k) out.add(run[k], StitchRole::travel);
+            } else {
+                best_path.roles.front() = StitchRole::jump;
+            }
+        }
+        out.append(best_path);
+        at = out.points.back();
+    }
+    return out;
+}
+
+// Lock stitches: back and forth along `dir` from p, ending at p.
+void lock(StitchPlan& plan, Vec2 p, Vec2 dir, double len) {
+    for (int k = 0; k < 2; ++k) {
+        plan.stitches.push_back({p + dir * len, StitchCommand::stitch, StitchRole::lock});
+        plan.stitches.push_back({p, StitchCommand::stitch, StitchRole::lock});
+    }
+}
+
+// Splits stitches over the limit and drops those under the minimum.
+std::vector<Stitch> legal_lengths(const std::vector<Stitch>& in, const StitchOptions& o) {
+    std::vector<Stitch> out;
+    Vec2 at{0, 0};
+    bool have = false;
+    for (const Stitch& st : in) {
+        if (st.command != StitchCommand::stitch) {
+            out.push_back(st);
+            if (st.command == StitchCommand::jump) at = st.at, have = true;
+            continue;
+        }
+        const double len = have ? distance(at, st.at) : 0;
+        if (have && len < o.min_stitch_mm && st.role != StitchRole::lock) continue;
+        if (have && len > o.max_stitch_mm) {
+            const int n = int(std::ceil(len / o.max_stitch_mm));
+            for (int k = 1; k < n; ++k) out.push_back({at + (st.at - at) * (double(k) / n), StitchCommand::stitch, st.role});
+        }
+        out.push_back(st);
+        at = st.at;
+        have = true;
+    }
+    return out;
+}
+
+}  // namespace
+
+StitchPlan sew_design(const Design& d, const StitchOptions& o) {
+    StitchPlan plan;
+    plan.threads = {o.thread};
+    const double ppm = d.px_per_mm;
+    plan.width_mm = d.working_width / ppm;
+    plan.height_mm = d.working_height / ppm;
+    const double lock_len = 0.7;
+
+    std::vector<char> done(d.shapes.size(), 0);
+    Vec2 at{0, 0};  // pixels
+    bool started = false;
+    for (size_t count = 0; count < d.shapes.size(); ++count) {
+        // The unsewn shape whose stitching starts nearest.
+        int best = -1;
+        NeedlePath best_path;
+        double best_d = 1e300;
+        for (size_t k = 0; k < d.shapes.size(); ++k) {
+            if (done[k]) continue;
+            NeedlePath p = sew_shape(d.shapes[k], at, o, ppm);
+            if (p.points.empty()) {
+                done[k] = 1;
+                continue;
+            }
+            const double dist = distance(p.points.front(), at);
+            if (dist < best_d) {
+                best_d = dist;
+                best = int(k);
+                best_path = std::move(p);
+            }
+        }
+        if (best < 0) break;
+        done[best] = 1;
+        const auto& pts = best_path.points;
+        const Vec2 first = pts.front() / ppm;
+        if (started && best_d / ppm < o.jump_mm) {
+            // Close enough: sewn straight through.
+            plan.stitches.push_back({first, StitchCommand::stitch, StitchRole::travel});
+        } else {
+            if (started) {
+                const Vec2 end = plan.stitches.back().at;
+                const Vec2 back = plan.stitches.size() > 1 ? unit(plan.stitches[plan.stitches.size() - 2].at - end) : Vec2{1, 0};
+                lock(plan, end, back, lock_len);
+                plan.stitches.push_back({end, StitchCommand::trim, StitchRole::jump});
+            }
+            plan.stitches.push_back({first, StitchCommand::jump, StitchRole::jump});
+            const Vec2 ahead = pts.size() > 1 ? unit(pts[1] / ppm - first) : Vec2{1, 0};
+            lock(plan, first, ahead, lock_len);
+        }
+        for (size_t k = 1; k < pts.size(); ++k) {
+            const bool jump = best_path.roles[k] == StitchRole::jump;
+            plan.stitches.push_back({pts[k] / ppm, jump ? StitchCommand::jump : StitchCommand::stitch, best_path.roles[k]});
+        }
+        at = pts.back();
+        started = true;
+    }
+    if (started) {
+        const Vec2 end = plan.stitches.back().at;
+        const Vec2 back = plan.stitches.size() > 1 ? unit(plan.stitches[plan.stitches.size() - 2].at - end) : Vec2{1, 0};
+        lock(plan, end, back, lock_len);
+        plan.stitches.push_back({end, StitchCommand::trim, StitchRole::jump});
+    }
+    plan.stitches = legal_lengths(plan.stitches, o);
+    return plan;
+}
+
+}  // namespace satinflow
