@@ -14,6 +14,7 @@
 
 #include "satinflow/geometry.hpp"
 #include "satinflow/skeleton.hpp"
+#include "satinflow/stitch.hpp"
 
 namespace satinflow {
 
@@ -187,6 +188,7 @@ struct Design {
     SkeletonOptions skeleton_options;
     DesignOptions options;
     std::vector<ShapeDesign> shapes;
+    StitchPlan stitches;  // empty until the design is sewn
     bool operator==(const Design&) const = default;
 };
 

@@ -17,7 +17,13 @@ struct DigitizeOptions {
         return p;
     }();
     DesignOptions design;
-    double px_per_mm = 10.0;  // working pixels per millimetre
+    // The physical size, first that is set (> 0) of: the width or the
+    // height of the shapes' bounding box in mm, the input's resolution in
+    // dots per inch, else px_per_mm working pixels per millimetre.
+    double width_mm = 0;
+    double height_mm = 0;
+    double dpi = 0;
+    double px_per_mm = 10.0;
 };
 
 struct DigitizeResult {

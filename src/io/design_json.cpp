@@ -182,12 +182,24 @@ json shape_json(const ShapeDesign& s) {
 
 }  // namespace
 
+const char* const command_names[] = {"stitch", "jump", "trim", "color_change"};
+const char* const role_names[] = {"satin", "underlay", "fill", "running", "travel", "lock", "jump"};
+
+json stitches_json(const StitchPlan& p) {
+    json threads = json::array(), commands = json::array();
+    for (const Thread& t : p.threads) threads.push_back(json{{"r", t.r}, {"g", t.g}, {"b", t.b}, {"name", t.name}});
+    for (const Stitch& st : p.stitches)
+        commands.push_back(json::array({command_names[int(st.command)], role_names[int(st.role)], number(st.at.x), number(st.at.y)}));
+    return json{{"width_mm", number(p.width_mm)}, {"height_mm", number(p.height_mm)}, {"threads", std::move(threads)},
+                {"commands", std::move(commands)}};
+}
+
 json design_to_json(const Design& d) {
     const SkeletonOptions& so = d.skeleton_options;
     const DesignOptions& o = d.options;
     json shapes = json::array();
     for (const ShapeDesign& s : d.shapes) shapes.push_back(shape_json(s));
-    return json{{"format", "satinflow-design"},
+    json out{{"format", "satinflow-design"},
                 {"version", design_json_version},
                 {"units", "px"},
                 {"px_per_mm", number(d.px_per_mm)},
@@ -206,6 +218,9 @@ json design_to_json(const Design& d) {
                                         {"long_cut_curve_px", number(o.long_cut_curve_px)},
                                         {"joint_angle_deg", number(o.joint_angle_deg)}}},
                 {"shapes", std::move(shapes)}};
+    // The stitch plan, once the design is sewn.
+    if (!d.stitches.stitches.empty() || !d.stitches.threads.empty()) out["stitches"] = stitches_json(d.stitches);
+    return out;
 }
 
 // ------------------------------------------------------------------ reader
@@ -624,6 +639,44 @@ ShapeDesign read_shape(const json& j, const Where& w, size_t index) {
     return s;
 }
 
+StitchPlan read_stitches(const json& j, const Where& w) {
+    expect_object(j, w, {"width_mm", "height_mm", "threads", "commands"});
+    StitchPlan p;
+    p.width_mm = get_number(field(j, "width_mm"), Where(w, "width_mm"));
+    p.height_mm = get_number(field(j, "height_mm"), Where(w, "height_mm"));
+    const Where wt(w, "threads");
+    const json& threads = array_of(field(j, "threads"), wt);
+    for (size_t k = 0; k < threads.size(); ++k) {
+        const Where we(wt, k);
+        expect_object(threads[k], we, {"r", "g", "b", "name"});
+        Thread t;
+        t.r = uint8_t(get_int(field(threads[k], "r"), Where(we, "r"), 0, 255));
+        t.g = uint8_t(get_int(field(threads[k], "g"), Where(we, "g"), 0, 255));
+        t.b = uint8_t(get_int(field(threads[k], "b"), Where(we, "b"), 0, 255));
+        t.name = get_string(field(threads[k], "name"), Where(we, "name"));
+        p.threads.push_back(std::move(t));
+    }
+    const Where wc(w, "commands");
+    const json& commands = array_of(field(j, "commands"), wc);
+    if (commands.size() > design_max_stitches) fail(wc, "more than " + std::to_string(design_max_stitches) + " commands");
+    size_t changes = 0;
+    p.stitches.reserve(commands.size());
+    for (size_t k = 0; k < commands.size(); ++k) {
+        const Where we(wc, k);
+        const json& c = commands[k];
+        if (!c.is_array() || c.size() != 4) fail(we, "must be [command, role, x, y]");
+        Stitch st;
+        st.command = StitchCommand(get_enum(c[0], Where(we, 0), command_names));
+        st.role = StitchRole(get_enum(c[1], Where(we, 1), role_names));
+        st.at = {get_number(c[2], Where(we, 2)), get_number(c[3], Where(we, 3))};
+        if (st.command == StitchCommand::color_change) ++changes;
+        p.stitches.push_back(st);
+    }
+    if (!p.stitches.empty() && changes + 1 > p.threads.size())
+        fail(wt, "fewer threads than colour blocks (" + std::to_string(changes + 1) + ")");
+    return p;
+}
+
 Design read_design(const json& j) {
     const Where root;
     if (!j.is_object()) fail(root, "must be a JSON object");
@@ -637,9 +690,14 @@ Design read_design(const json& j) {
                      printable(j["version"].dump(-1, ' ', true, json::error_handler_t::replace)) +
                      " is not supported (this satinflow reads version " +
                      std::to_string(design_json_version) + ")");
-    expect_object(j, root,
-                  {"format", "version", "units", "px_per_mm", "scale", "source", "image", "working",
-                   "skeleton_options", "design_options", "shapes"});
+    {
+        // "stitches" is optional: a design that is not sewn has none.
+        json rest = j;
+        rest.erase("stitches");
+        expect_object(rest, root,
+                      {"format", "version", "units", "px_per_mm", "scale", "source", "image", "working",
+                       "skeleton_options", "design_options", "shapes"});
+    }
     if (field(j, "units") != "px") fail(Where(root, "units"), "must be \"px\"");
 
     Design d;
@@ -702,6 +760,7 @@ Design read_design(const json& j) {
     d.shapes.reserve(shapes.size());
     for (size_t k = 0; k < shapes.size(); ++k)
         d.shapes.push_back(read_shape(shapes[k], Where(wsh, k), k));
+    if (j.contains("stitches")) d.stitches = read_stitches(field(j, "stitches"), Where(root, "stitches"));
     return d;
 }
 

@@ -23,6 +23,9 @@ inline constexpr int design_json_version = 1;
 inline constexpr int64_t design_max_label_pixels = 100'000'000;
 inline constexpr int64_t design_max_total_label_pixels = 4 * design_max_label_pixels;
 
+// Most stitch commands a file may hold.
+inline constexpr size_t design_max_stitches = 20'000'000;
+
 // Largest design file read_design_file accepts.
 inline constexpr uint64_t design_max_file_bytes = uint64_t(1) << 30;
 

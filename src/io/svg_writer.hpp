@@ -13,6 +13,10 @@ namespace satinflow {
 // the locale ("-0" is printed as "0").
 std::string svg_number(double v);
 
+// Text for XML character data and attributes: markup characters escaped,
+// control characters and invalid UTF-8 replaced by '?'.
+std::string xml_text(std::string_view s);
+
 // Appends numbers and text to a document.
 class SvgWriter {
 public:

@@ -1,5 +1,6 @@
 // The design pipeline over a whole image: the skeletons of all shapes, then
 // every shape's design, in parallel (results in shape order).
+#include <algorithm>
 #include <chrono>
 
 #include "raster/image_io.hpp"
@@ -8,6 +9,24 @@
 
 namespace satinflow {
 namespace {
+
+// Working pixels per millimetre from the options; the bounding box of the
+// shapes' pixels sets the size for width_mm and height_mm.
+double pixels_per_mm(const SkeletonResult& skel, const DigitizeOptions& o) {
+    if (o.width_mm > 0 || o.height_mm > 0) {
+        int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);
+        for (const auto& s : skel.shapes)
+            for (int y = 0; y < s.mask.height; ++y)
+                for (int x = 0; x < s.mask.width; ++x)
+                    if (s.mask.at(x, y)) {
+                        x0 = std::min(x0, x + s.origin.x), x1 = std::max(x1, x + s.origin.x);
+                        y0 = std::min(y0, y + s.origin.y), y1 = std::max(y1, y + s.origin.y);
+                    }
+        if (x1 >= x0) return o.width_mm > 0 ? (x1 - x0 + 1) / o.width_mm : (y1 - y0 + 1) / o.height_mm;
+    }
+    if (o.dpi > 0) return o.dpi / 25.4 * skel.scale;
+    return o.px_per_mm;
+}
 
 DigitizeResult design_all(SkeletonResult skel, const DigitizeOptions& o) {
     DigitizeResult r;
@@ -18,7 +37,7 @@ DigitizeResult design_all(SkeletonResult skel, const DigitizeOptions& o) {
     d.working_width = skel.working_width;
     d.working_height = skel.working_height;
     d.scale = skel.scale;
-    d.px_per_mm = o.px_per_mm;
+    d.px_per_mm = pixels_per_mm(skel, o);
     d.skeleton_options = o.pipeline.skeleton;
     d.options = o.design;
     d.shapes.resize(skel.shapes.size());
