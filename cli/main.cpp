@@ -7,9 +7,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "check/quality_json.hpp"
+#include "check/stitch_report.hpp"
+#include "io/inkstitch_svg.hpp"
+#include "io/machine/machine_files.hpp"
+#include "preview/preview.hpp"
+#include "satinflow/sew.hpp"
 #include "io/atomic_file.hpp"
 #include "io/design_json.hpp"
 #include "io/design_svg.hpp"
@@ -97,23 +104,57 @@ int run_skeleton(const std::string& input, const PipelineOptions& opt, const std
     return 0;
 }
 
-int run_digitize(const std::string& input, const DigitizeOptions& opt, const std::string& out_dir, bool json) {
+struct Outputs {
+    std::vector<std::string> formats{"dst", "pes", "jef", "exp", "csv"};
+    bool sew = true;
+    PreviewOptions preview;
+};
+
+// The quality check and, for a sewn design, the stitch report, as one JSON
+// object.
+nlohmann::json check_json(const Design& d, const QualityReport& q) {
+    nlohmann::json j = quality_to_json(q);
+    if (!d.stitches.stitches.empty()) {
+        const nlohmann::json report = stitch_report_to_json(measure_stitches(d.stitches, d));
+        for (const auto& [k, v] : report.items()) j[k] = v;
+    }
+    return j;
+}
+
+std::string check_text(const Design& d, const QualityReport& q) {
+    std::string t = quality_to_text(q);
+    if (!d.stitches.stitches.empty()) t += stitch_report_text(measure_stitches(d.stitches, d));
+    return t;
+}
+
+int run_digitize(const std::string& input, const DigitizeOptions& opt, const StitchOptions& so, const Outputs& outs,
+                 const std::string& out_dir, bool json) {
     DigitizeResult r = digitize_file(input, opt);
+    if (outs.sew) r.design.stitches = sew_design(r.design, so);
     const QualityReport q = check_design(r.design);
     const std::string stem = fs::path(input).stem().string();
     ensure_directory(out_dir);
     write_design_file((fs::path(out_dir) / (stem + ".design.json")).string(), r.design);
     write_file_atomic(fs::path(out_dir) / (stem + ".design.svg"), design_to_svg(r.design));
-    if (json) std::cout << quality_to_json(q).dump(2) << "\n";
-    else print_design_summary(r, q);
+    if (outs.sew) {
+        write_machine_files(out_dir, stem, r.design.stitches, outs.formats);
+        write_file_atomic(fs::path(out_dir) / (stem + ".inkstitch.svg"), inkstitch_svg(r.design, so));
+        PreviewOptions po = outs.preview;
+        write_preview((fs::path(out_dir) / (stem + ".preview.png")).string(), r.design.stitches, po);
+    }
+    if (json) std::cout << check_json(r.design, q).dump(2) << "\n";
+    else {
+        print_design_summary(r, q);
+        if (outs.sew) std::printf("%s", stitch_report_text(measure_stitches(r.design.stitches, r.design)).c_str());
+    }
     return 0;
 }
 
 int run_check(const std::string& path, const CheckOptions& opt, bool json, bool strict) {
     const Design d = read_design_file(path);
     const QualityReport q = check_design(d, opt);
-    if (json) std::cout << quality_to_json(q).dump(2) << "\n";
-    else std::printf("%s:\n%s", path.c_str(), quality_to_text(q).c_str());
+    if (json) std::cout << check_json(d, q).dump(2) << "\n";
+    else std::printf("%s:\n%s", path.c_str(), check_text(d, q).c_str());
     const bool bad = q.error3_crossings > 0 || q.error4_regions_without_lines > 0 || q.ends_off_boundary > 0;
     return strict && bad ? int(ExitCode::quality) : 0;
 }
@@ -143,8 +184,38 @@ int main(int argc, char** argv) {
     auto* dg = app.add_subcommand("digitize", "segment boundaries, regions and direction lines of every shape");
     add_input_options(dg, input, dg_opt.pipeline);
     dg->add_option("-o,--output", out_dir, "output folder (made if missing)");
-    dg->add_option("--px-per-mm", dg_opt.px_per_mm, "working pixels per millimetre")
+    dg->add_option("--width-mm", dg_opt.width_mm, "width of the shapes' bounding box in mm (sets the size)")
+        ->check(CLI::Range(1.0, 10000.0));
+    dg->add_option("--height-mm", dg_opt.height_mm, "height of the shapes' bounding box in mm (sets the size)")
+        ->check(CLI::Range(1.0, 10000.0));
+    dg->add_option("--dpi", dg_opt.dpi, "resolution of the input in dots per inch (sets the size)")
+        ->check(CLI::Range(1.0, 100000.0));
+    dg->add_option("--px-per-mm", dg_opt.px_per_mm, "working pixels per millimetre, when no size is given")
         ->check(CLI::Range(0.01, 10000.0))->capture_default_str();
+    StitchOptions st_opt;
+    Outputs outs;
+    std::string formats = "dst,pes,jef,exp,csv", underlay = "auto", wide = "split";
+    dg->add_option("--format", formats, "machine files to write, comma-separated: dst, pes, jef, exp, csv")
+        ->capture_default_str();
+    dg->add_flag("!--no-stitches", outs.sew, "only the design: no stitches, machine files or preview");
+    dg->add_option("--zigzag-spacing", st_opt.zigzag_spacing_mm, "satin spacing in mm")
+        ->check(CLI::Range(0.1, 5.0))->capture_default_str();
+    dg->add_option("--pull-compensation", st_opt.pull_compensation_mm, "satin widening in mm")
+        ->check(CLI::Range(0.0, 2.0))->capture_default_str();
+    dg->add_option("--short-stitch-distance", st_opt.short_stitch_distance_mm, "mm; closer needle points on a side are pulled in")
+        ->check(CLI::Range(0.0, 5.0))->capture_default_str();
+    dg->add_option("--short-stitch-inset", st_opt.short_stitch_inset, "share of the width they are pulled in by")
+        ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+    dg->add_option("--underlay", underlay, "auto, none, center, edge or edge-zigzag")
+        ->check(CLI::IsMember({"auto", "none", "center", "edge", "edge-zigzag"}))->capture_default_str();
+    dg->add_option("--max-satin-width", st_opt.max_satin_width_mm, "mm; wider regions are split or filled")
+        ->check(CLI::Range(1.0, 50.0))->capture_default_str();
+    dg->add_option("--wide", wide, "what wider regions get: split (split satin) or fill (tatami)")
+        ->check(CLI::IsMember({"split", "fill"}))->capture_default_str();
+    dg->add_option("--preview-px-per-mm", outs.preview.px_per_mm, "resolution of the preview PNG")
+        ->check(CLI::Range(0.5, 100.0))->capture_default_str();
+    dg->add_flag("--preview-jumps", outs.preview.show_jumps, "draw jumps in the preview");
+    dg->add_flag("--preview-needle-points", outs.preview.show_needle_points, "draw needle points in the preview");
     dg->add_option("--continuity", continuity, "how merged curves are chosen at a branch point: global or tangent")
         ->check(CLI::IsMember({"global", "tangent"}))->capture_default_str();
     dg->add_option("--square-end-s", dg_opt.pipeline.skeleton.square_end_s,
@@ -186,7 +257,17 @@ int main(int argc, char** argv) {
         if (sk->parsed()) return run_skeleton(input, sk_opt, out_dir, json);
         if (dg->parsed()) {
             dg_opt.design.continuity = continuity == "tangent" ? ContinuityRule::tangent : ContinuityRule::global;
-            return run_digitize(input, dg_opt, out_dir, json);
+            st_opt.underlay = underlay == "none"         ? UnderlayChoice::none
+                              : underlay == "center"     ? UnderlayChoice::center_walk
+                              : underlay == "edge"       ? UnderlayChoice::edge_walk
+                              : underlay == "edge-zigzag" ? UnderlayChoice::edge_zigzag
+                                                          : UnderlayChoice::automatic;
+            st_opt.wide = wide == "fill" ? WideRegion::tatami_fill : WideRegion::split_satin;
+            outs.formats.clear();
+            std::stringstream ss(formats);
+            for (std::string f; std::getline(ss, f, ',');)
+                if (!f.empty()) outs.formats.push_back(f);
+            return run_digitize(input, dg_opt, st_opt, outs, out_dir, json);
         }
         return run_check(design_path, ck_opt, json, strict);
     } catch (const InputError& e) {

@@ -26,8 +26,16 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-// A cap is flat when its arc is hardly longer than its chord (a cut).
-bool flat(double arc, double chord) { return arc < 1.25 * chord + 2.0; }
+// A cap is flat (a cut, nothing to sew beyond its rung) when its arc stays
+// within a pixel and a half of the rung's line.
+bool flat(const std::vector<Vec2>& arc, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double len = norm(d);
+    if (len == 0) return false;
+    double depth = 0;
+    for (const Vec2& p : arc) depth = std::max(depth, std::abs(cross(d, p - a)) / len);
+    return depth < 1.5;
+}
 
 std::optional<Column> simple_column(const RailLoop& loop, const std::vector<Chord>& chords) {
     const double L = loop.length();
@@ -99,13 +107,13 @@ std::optional<Column> simple_column(const RailLoop& loop, const std::vector<Chor
     col.width_px = median(widths);
     // The cap at the origin, then between rungs, then the far cap.
     const Rung& first = kept.front();
-    if (!flat(first.lo + (L - first.hi), distance(pos(first.lo), pos(first.hi))))
+    if (!flat(loop.piece(origin + first.hi, origin + L + first.lo, true), pos(first.lo), pos(first.hi)))
         col.sections.push_back({loop.piece(origin, origin + first.lo, true), loop.piece(origin, origin + first.hi, false)});
     for (size_t i = 0; i + 1 < kept.size(); ++i)
         col.sections.push_back({loop.piece(origin + kept[i].lo, origin + kept[i + 1].lo, true),
                                 loop.piece(origin + kept[i].hi, origin + kept[i + 1].hi, false)});
     const Rung& last = kept.back();
-    if (!flat(last.hi - last.lo, distance(pos(last.lo), pos(last.hi)))) {
+    if (!flat(loop.piece(origin + last.lo, origin + last.hi, true), pos(last.lo), pos(last.hi))) {
         const double mid = (last.lo + last.hi) / 2;
         col.sections.push_back({loop.piece(origin + last.lo, origin + mid, true), loop.piece(origin + last.hi, origin + mid, false)});
     }

@@ -25,11 +25,10 @@ NeedlePath tatami_fill(const std::vector<std::vector<Vec2>>& outline, Vec2 d, co
     for (const auto& loop : outline)
         for (const Vec2& p : loop) lo = std::min(lo, dot(p, n)), hi = std::max(hi, dot(p, n));
     if (!(hi > lo)) return out;
-    const double spacing = o.fill_row_spacing_mm * ppm, step = o.fill_stitch_mm * ppm;
-    int row = 0;
-    Vec2 last{1e300, 1e300};
-    for (double c = lo + spacing / 2; c < hi; c += spacing, ++row) {
-        // Where the row crosses the outline, as positions along d.
+    double spacing = o.fill_row_spacing_mm * ppm;
+    const double step = o.fill_stitch_mm * ppm;
+    // Where the outline crosses the row at offset c, as positions along d.
+    auto crossings = [&](double c) {
         std::vector<double> xs;
         for (const auto& loop : outline)
             for (size_t i = 0; i < loop.size(); ++i) {
@@ -40,6 +39,26 @@ NeedlePath tatami_fill(const std::vector<std::vector<Vec2>>& outline, Vec2 d, co
                 xs.push_back(dot(p + (q - p) * u, d));
             }
         std::sort(xs.begin(), xs.end());
+        return xs;
+    };
+    // Where most rows are single stitches (narrower than a fill stitch),
+    // the turns at the row ends are under the shortest stitch and go, so
+    // the rows sew as a zig-zag with its points two rows apart on each
+    // side: rows half the satin spacing apart keep it as dense as satin.
+    {
+        std::vector<double> lengths;
+        for (double c = lo + spacing / 2; c < hi; c += spacing) {
+            const auto xs = crossings(c);
+            for (size_t k = 0; k + 1 < xs.size(); k += 2) lengths.push_back(xs[k + 1] - xs[k]);
+        }
+        std::sort(lengths.begin(), lengths.end());
+        if (!lengths.empty() && lengths[lengths.size() / 2] < step)
+            spacing = std::min(spacing, 0.5 * o.zigzag_spacing_mm * ppm);
+    }
+    int row = 0;
+    Vec2 last{1e300, 1e300};
+    for (double c = lo + spacing / 2; c < hi; c += spacing, ++row) {
+        const std::vector<double> xs = crossings(c);
         std::vector<std::pair<double, double>> pieces;
         for (size_t k = 0; k + 1 < xs.size(); k += 2) pieces.push_back({xs[k], xs[k + 1]});
         if (row % 2) {

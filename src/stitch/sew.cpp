@@ -35,6 +35,23 @@ bool straight_inside(const ShapeDesign& s, Vec2 a, Vec2 b) {
     return true;
 }
 
+// Whether a column's stitching stays in the shape: a column built on rungs
+// that pair the wrong sides would cross a hole or the background.
+bool stays_inside(const ShapeDesign& s, const NeedlePath& p) {
+    // Within a pixel of the shape counts as in: rails run on its outline.
+    auto near = [&](Vec2 q) {
+        return inside(s, q) || inside(s, q + Vec2{1, 0}) || inside(s, q - Vec2{1, 0}) || inside(s, q + Vec2{0, 1}) ||
+               inside(s, q - Vec2{0, 1});
+    };
+    int legs = 0, out = 0;
+    for (size_t k = 1; k < p.points.size(); ++k) {
+        ++legs;
+        const Vec2 a = p.points[k - 1], b = p.points[k];
+        if (!near((a + b) * 0.5) || !near(a * 0.75 + b * 0.25) || !near(a * 0.25 + b * 0.75)) ++out;
+    }
+    return out <= legs / 100;
+}
+
 // One region's stitches, starting near `from`.
 NeedlePath sew_region(const ShapeDesign& s, const Region& r, Vec2 from, const StitchOptions& o, double ppm) {
     const std::optional<Column> col = build_column(s, r);
@@ -48,9 +65,9 @@ NeedlePath sew_region(const ShapeDesign& s, const Region& r, Vec2 from, const St
     if (col && (col->width_px <= o.max_satin_width_mm * ppm || o.wide == WideRegion::split_satin)) {
         const NeedlePath fwd = sew_column(*col, o, ppm, false);
         const NeedlePath back = sew_column(*col, o, ppm, true);
-        if (fwd.points.empty()) return back;
-        if (back.points.empty()) return fwd;
-        return distance(fwd.points.front(), from) <= distance(back.points.front(), from) ? fwd : back;
+        if (!fwd.points.empty() && !back.points.empty() && stays_inside(s, fwd))
+            return distance(fwd.points.front(), from) <= distance(back.points.front(), from) ? fwd : back;
+        // Not a column after all: filled.
     }
     return tatami_fill(r.outline, region_direction(s, r), o, ppm);
 }
@@ -105,12 +122,33 @@ NeedlePath sew_shape(const ShapeDesign& s, Vec2 from, const StitchOptions& o, do
     return out;
 }
 
+// The direction from p to the first of `pts` (walked from `from` by
+// `step`) at least `min_len` away: lock stitches along it stay on stitching
+// already there.
+Vec2 towards(const std::vector<Vec2>& pts, int from, int step, Vec2 p, double min_len) {
+    for (int k = from; k >= 0 && k < int(pts.size()); k += step)
+        if (distance(pts[k], p) >= min_len) return unit(pts[k] - p);
+    return {1, 0};
+}
+
 // Lock stitches: back and forth along `dir` from p, ending at p.
 void lock(StitchPlan& plan, Vec2 p, Vec2 dir, double len) {
     for (int k = 0; k < 2; ++k) {
         plan.stitches.push_back({p + dir * len, StitchCommand::stitch, StitchRole::lock});
         plan.stitches.push_back({p, StitchCommand::stitch, StitchRole::lock});
     }
+}
+
+// Lock stitches back along the stitching just sewn, then a trim.
+void tie_off(StitchPlan& plan, double len) {
+    const Vec2 end = plan.stitches.back().at;
+    std::vector<Vec2> recent;
+    for (size_t k = plan.stitches.size(); k-- > 0 && recent.size() < 64;) {
+        if (plan.stitches[k].command != StitchCommand::stitch) break;
+        recent.push_back(plan.stitches[k].at);
+    }
+    lock(plan, end, towards(recent, 0, 1, end, len), len);
+    plan.stitches.push_back({end, StitchCommand::trim, StitchRole::jump});
 }
 
 // Splits stitches over the limit and drops those under the minimum.
@@ -177,15 +215,11 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
             // Close enough: sewn straight through.
             plan.stitches.push_back({first, StitchCommand::stitch, StitchRole::travel});
         } else {
-            if (started) {
-                const Vec2 end = plan.stitches.back().at;
-                const Vec2 back = plan.stitches.size() > 1 ? unit(plan.stitches[plan.stitches.size() - 2].at - end) : Vec2{1, 0};
-                lock(plan, end, back, lock_len);
-                plan.stitches.push_back({end, StitchCommand::trim, StitchRole::jump});
-            }
+            if (started) tie_off(plan, lock_len);
             plan.stitches.push_back({first, StitchCommand::jump, StitchRole::jump});
-            const Vec2 ahead = pts.size() > 1 ? unit(pts[1] / ppm - first) : Vec2{1, 0};
-            lock(plan, first, ahead, lock_len);
+            std::vector<Vec2> mm;
+            for (size_t k = 0; k < std::min<size_t>(pts.size(), 64); ++k) mm.push_back(pts[k] / ppm);
+            lock(plan, first, towards(mm, 1, 1, first, lock_len), lock_len);
         }
         for (size_t k = 1; k < pts.size(); ++k) {
             const bool jump = best_path.roles[k] == StitchRole::jump;
@@ -194,12 +228,7 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
         at = pts.back();
         started = true;
     }
-    if (started) {
-        const Vec2 end = plan.stitches.back().at;
-        const Vec2 back = plan.stitches.size() > 1 ? unit(plan.stitches[plan.stitches.size() - 2].at - end) : Vec2{1, 0};
-        lock(plan, end, back, lock_len);
-        plan.stitches.push_back({end, StitchCommand::trim, StitchRole::jump});
-    }
+    if (started) tie_off(plan, lock_len);
     plan.stitches = legal_lengths(plan.stitches, o);
     return plan;
 }
