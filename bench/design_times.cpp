@@ -15,7 +15,11 @@
 // reading the PNG to writing the design file and its SVG, one thread, and
 // the ratio to the lower end of the thesis's time for the category.
 //
-// Prints one JSON object per line, then a table.
+// Part 3: the synthetic shape of synthetic.hpp at 100 x 100 mm: sewing it and writing every
+// machine file (DST, PES, JEF, EXP, CSV, in memory), median time and
+// stitches per second.
+//
+// Prints one JSON object per line, then tables.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -29,11 +33,14 @@
 #include "io/atomic_file.hpp"
 #include "io/design_json.hpp"
 #include "io/design_svg.hpp"
+#include "io/machine/machine_files.hpp"
 #include "mask_png.hpp"
+#include "synthetic.hpp"
 #include "satinflow/check.hpp"
 #include "satinflow/design.hpp"
 #include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
+#include "satinflow/sew.hpp"
 #include "util/process_setup.hpp"
 
 namespace fs = std::filesystem;
@@ -116,6 +123,34 @@ nlohmann::json whole_digitize(const Category& c, const fs::path& out_dir, int re
     return j;
 }
 
+// Part 3: stitches and every machine-file writer for a 100 x 100 mm logo.
+nlohmann::json stitches_and_writers(const fs::path& png, int repeat) {
+    DigitizeOptions o = one_thread();
+    o.width_mm = 100;
+    const DigitizeResult res = digitize_file(png.string(), o);
+    std::vector<double> ms;
+    size_t stitches = 0, bytes = 0;
+    for (int r = 0; r < repeat; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const StitchPlan plan = sew_design(res.design);
+        const std::string files[] = {dst_bytes(plan, "logo"), pes_bytes(plan, "logo"), jef_bytes(plan), exp_bytes(plan),
+                                     stitch_csv(plan)};
+        ms.push_back(ms_since(t0));
+        stitches = 0;
+        for (const auto& st : plan.stitches) stitches += st.command == StitchCommand::stitch;
+        bytes = 0;
+        for (const auto& f : files) bytes += f.size();
+    }
+    nlohmann::json j;
+    j["part"] = "stitches";
+    j["input"] = png.stem().string() + " at 100 mm wide";
+    j["stitches"] = stitches;
+    j["bytes"] = bytes;
+    j["ms"] = median(ms);
+    j["stitches_per_s"] = stitches / (median(ms) / 1000);
+    return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -170,6 +205,13 @@ int main(int argc, char** argv) {
             std::printf("%s\n", rows.back().dump().c_str());
         }
 
+        // The benchmarks' synthetic shape (rings, bars, disks, a cross, a sine
+        // wave) at 1000 x 1000 pixels, sewn 100 x 100 mm.
+        const fs::path dense = out_dir / "synthetic-1000.png";
+        bench::write_mask_png(dense.string(), bench::synthetic_mask(1000));
+        rows.push_back(stitches_and_writers(dense, repeat));
+        std::printf("%s\n", rows.back().dump().c_str());
+
         std::printf("\nSegmentation and direction lines next to the skeleton (one thread, median of %d):\n", repeat);
         std::printf("  %-16s %12s %10s %7s\n", "input", "skeleton ms", "design ms", "share");
         double worst = 0;
@@ -190,6 +232,13 @@ int main(int argc, char** argv) {
                         r["shapes"].get<int>(), r["branch_points"].get<int>(), r["ms"].get<double>(),
                         r["thesis_s"][0].get<double>(), r["thesis_s"][1].get<double>(),
                         r["speedup_vs_thesis_low"].get<double>());
+        }
+        for (const auto& r : rows) {
+            if (r["part"] != "stitches") continue;
+            std::printf("\nStitches and all machine files (DST, PES, JEF, EXP, CSV) for %s (one thread, median of %d):\n"
+                        "  %zu stitches, %zu bytes, %.2f ms, %.0f stitches/s\n",
+                        r["input"].get<std::string>().c_str(), repeat, r["stitches"].get<size_t>(), r["bytes"].get<size_t>(),
+                        r["ms"].get<double>(), r["stitches_per_s"].get<double>());
         }
         return 0;
     } catch (const std::exception& e) {
