@@ -52,29 +52,64 @@ bool stays_inside(const ShapeDesign& s, const NeedlePath& p) {
     return out <= legs / 100;
 }
 
-// One region's stitches, starting near `from`.
-NeedlePath sew_region(const ShapeDesign& s, const Region& r, Vec2 from, const StitchOptions& o, double ppm) {
+// A region's stitching, made once: one or two ways to sew it (a column from
+// either end).
+struct RegionPlan {
+    std::vector<NeedlePath> ways;
+    // The way whose start is nearest to p, and that distance.
+    std::pair<const NeedlePath*, double> nearest(Vec2 p) const {
+        const NeedlePath* best = nullptr;
+        double d = 1e300;
+        for (const auto& w : ways)
+            if (!w.points.empty() && distance(w.points.front(), p) < d) {
+                d = distance(w.points.front(), p);
+                best = &w;
+            }
+        return {best, d};
+    }
+};
+
+RegionPlan plan_region(const ShapeDesign& s, const Region& r, const StitchOptions& o, double ppm) {
+    RegionPlan plan;
     const std::optional<Column> col = build_column(s, r);
     if (col && col->width_px < o.min_satin_width_mm * ppm && !r.outline.empty()) {
         NeedlePath out;
         std::vector<Vec2> loop = r.outline[0];
         loop.push_back(loop.front());
         for (const Vec2& p : Polyline(loop).running(o.running_stitch_mm * ppm)) out.add(p, StitchRole::running);
-        return out;
+        plan.ways.push_back(std::move(out));
+        return plan;
     }
     if (col && (col->width_px <= o.max_satin_width_mm * ppm || o.wide == WideRegion::split_satin)) {
-        const NeedlePath fwd = sew_column(*col, o, ppm, false);
-        const NeedlePath back = sew_column(*col, o, ppm, true);
-        if (!fwd.points.empty() && !back.points.empty() && stays_inside(s, fwd))
-            return distance(fwd.points.front(), from) <= distance(back.points.front(), from) ? fwd : back;
+        NeedlePath fwd = sew_column(*col, o, ppm, false);
+        NeedlePath back = sew_column(*col, o, ppm, true);
+        if (!fwd.points.empty() && !back.points.empty() && stays_inside(s, fwd)) {
+            plan.ways.push_back(std::move(fwd));
+            plan.ways.push_back(std::move(back));
+            return plan;
+        }
         // Not a column after all: filled.
     }
-    return tatami_fill(r.outline, region_direction(s, r), o, ppm);
+    plan.ways.push_back(tatami_fill(r.outline, region_direction(s, r), o, ppm));
+    return plan;
 }
+
+// A shape's regions, each planned once.
+struct ShapePlan {
+    const ShapeDesign* shape = nullptr;
+    std::vector<RegionPlan> regions;
+    // Where sewing it from p would start, and how far that is.
+    double nearest_start(Vec2 p) const {
+        double d = 1e300;
+        for (const auto& r : regions) d = std::min(d, r.nearest(p).second);
+        return d;
+    }
+};
 
 // All regions of a shape, each next one the unsewn neighbour (else any
 // unsewn region) whose stitching starts nearest.
-NeedlePath sew_shape(const ShapeDesign& s, Vec2 from, const StitchOptions& o, double ppm) {
+NeedlePath sew_shape(const ShapePlan& sp, Vec2 from, const StitchOptions& o, double ppm) {
+    const ShapeDesign& s = *sp.shape;
     NeedlePath out;
     std::vector<char> done(s.regions.size(), 0);
     Vec2 at = from;
@@ -88,35 +123,35 @@ NeedlePath sew_shape(const ShapeDesign& s, Vec2 from, const StitchOptions& o, do
             for (size_t k = 0; k < s.regions.size(); ++k)
                 if (!done[k]) candidates.push_back(int(k));
         int best = -1;
-        NeedlePath best_path;
+        const NeedlePath* best_path = nullptr;
         double best_d = 1e300;
         for (int k : candidates) {
-            NeedlePath p = sew_region(s, s.regions[k], at, o, ppm);
-            if (p.points.empty()) {
+            const auto [path, d] = sp.regions[k].nearest(at);
+            if (!path) {
                 done[k] = 1;
                 continue;
             }
-            const double d = distance(p.points.front(), at);
             if (d < best_d) {
                 best_d = d;
                 best = k;
-                best_path = std::move(p);
+                best_path = path;
             }
         }
         if (best < 0) break;
         done[best] = 1;
         current = best;
+        NeedlePath next = *best_path;
         // Travel to it inside the shape, else jump.
         if (!out.points.empty()) {
-            const Vec2 start = best_path.points.front();
+            const Vec2 start = next.points.front();
             if (straight_inside(s, at, start)) {
                 const auto run = Polyline({at, start}).running(o.running_stitch_mm * ppm);
                 for (size_t k = 1; k + 1 < run.size(); ++k) out.add(run[k], StitchRole::travel);
             } else {
-                best_path.roles.front() = StitchRole::jump;
+                next.roles.front() = StitchRole::jump;
             }
         }
-        out.append(best_path);
+        out.append(next);
         at = out.points.back();
     }
     return out;
@@ -185,30 +220,30 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
     plan.height_mm = d.working_height / ppm;
     const double lock_len = 0.7;
 
+    std::vector<ShapePlan> shapes(d.shapes.size());
+    for (size_t k = 0; k < d.shapes.size(); ++k) {
+        shapes[k].shape = &d.shapes[k];
+        for (const auto& r : d.shapes[k].regions) shapes[k].regions.push_back(plan_region(d.shapes[k], r, o, ppm));
+    }
     std::vector<char> done(d.shapes.size(), 0);
     Vec2 at{0, 0};  // pixels
     bool started = false;
     for (size_t count = 0; count < d.shapes.size(); ++count) {
         // The unsewn shape whose stitching starts nearest.
         int best = -1;
-        NeedlePath best_path;
         double best_d = 1e300;
         for (size_t k = 0; k < d.shapes.size(); ++k) {
             if (done[k]) continue;
-            NeedlePath p = sew_shape(d.shapes[k], at, o, ppm);
-            if (p.points.empty()) {
-                done[k] = 1;
-                continue;
-            }
-            const double dist = distance(p.points.front(), at);
+            const double dist = shapes[k].nearest_start(at);
             if (dist < best_d) {
                 best_d = dist;
                 best = int(k);
-                best_path = std::move(p);
             }
         }
         if (best < 0) break;
         done[best] = 1;
+        const NeedlePath best_path = sew_shape(shapes[best], at, o, ppm);
+        if (best_path.points.empty()) continue;
         const auto& pts = best_path.points;
         const Vec2 first = pts.front() / ppm;
         if (started && best_d / ppm < o.jump_mm) {
