@@ -265,8 +265,12 @@ int main(int argc, char** argv) {
             st_opt.wide = wide == "fill" ? WideRegion::tatami_fill : WideRegion::split_satin;
             outs.formats.clear();
             std::stringstream ss(formats);
-            for (std::string f; std::getline(ss, f, ',');)
-                if (!f.empty()) outs.formats.push_back(f);
+            for (std::string f; std::getline(ss, f, ',');) {
+                if (f.empty()) continue;
+                if (f != "dst" && f != "pes" && f != "jef" && f != "exp" && f != "csv")
+                    throw InputError("--format: unknown format \"" + f + "\" (dst, pes, jef, exp, csv)");
+                outs.formats.push_back(f);
+            }
             return run_digitize(input, dg_opt, st_opt, outs, out_dir, json);
         }
         return run_check(design_path, ck_opt, json, strict);

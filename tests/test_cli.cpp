@@ -215,6 +215,31 @@ TEST(Cli, DigitizeSampleWritesTheDesignAndItsCheck) {
     EXPECT_EQ(slurp(dir / "a" / "B.design.svg"), slurp(dir / "b" / "B.design.svg"));
     // The summary names the physical size.
     EXPECT_NE(r.out.find("px/mm"), std::string::npos) << r.out;
+    // Sewn: the machine files, the preview and the Ink/Stitch SVG, byte-identical too.
+    for (const char* ext : {".dst", ".pes", ".jef", ".exp", ".csv", ".preview.png", ".inkstitch.svg"}) {
+        ASSERT_TRUE(fs::exists(dir / "a" / (std::string("B") + ext))) << ext;
+        EXPECT_GT(fs::file_size(dir / "a" / (std::string("B") + ext)), 100u) << ext;
+        EXPECT_EQ(slurp(dir / "a" / (std::string("B") + ext)), slurp(dir / "b" / (std::string("B") + ext))) << ext;
+    }
+    // The check of a sewn design reports its stitches.
+    for (const char* key : {"coverage", "spill_mm", "max_stitch_mm", "short_stitches", "hot_spots", "stitches",
+                            "jumps", "trims"})
+        EXPECT_TRUE(q.contains(key)) << key;
+    EXPECT_GT(q["coverage"].get<double>(), 0.98);
+    EXPECT_GT(q["stitches"].get<int>(), 100);
+    // DST's header counts the stitches.
+    const std::string dst = slurp(dir / "a" / "B.dst");
+    ASSERT_GE(dst.size(), 512u);
+    EXPECT_EQ(dst.substr(0, 3), "LA:");
+    // Only the formats asked for.
+    r = run_cli("digitize " + sample.string() + " -o " + (dir / "c").string() + " --format dst,pes", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "c" / "B.dst"));
+    EXPECT_TRUE(fs::exists(dir / "c" / "B.pes"));
+    EXPECT_FALSE(fs::exists(dir / "c" / "B.jef"));
+    r = run_cli("digitize " + sample.string() + " -o " + (dir / "d").string() + " --format dst,xyz", dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "d"));  // refused before anything is written
     fs::remove_all(dir);
 }
 
