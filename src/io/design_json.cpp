@@ -285,14 +285,19 @@ struct Where {
 const json& field(const json& j, const char* key) { return *j.find(key); }
 
 // j must be an object with exactly these keys.
-void expect_object(const json& j, const Where& w, std::initializer_list<const char*> keys) {
+// `optional`: keys that may be there besides `keys`.
+void expect_object(const json& j, const Where& w, std::initializer_list<const char*> keys,
+                   std::initializer_list<const char*> optional = {}) {
     if (!j.is_object()) fail(w, "must be an object");
     for (const char* k : keys)
         if (!j.contains(k)) fail(Where(w, k), "missing");
-    if (j.size() == keys.size()) return;
+    size_t present = keys.size();
+    for (const char* k : optional) present += j.contains(k);
+    if (j.size() == present) return;
     for (const auto& item : j.items()) {
         bool known = false;
         for (const char* k : keys) known = known || item.key() == k;
+        for (const char* k : optional) known = known || item.key() == k;
         if (!known)
             fail(Where(w, item.key().empty() ? std::string_view("\"\"") : item.key()),
                  "is not a known key");
@@ -690,14 +695,11 @@ Design read_design(const json& j) {
                      printable(j["version"].dump(-1, ' ', true, json::error_handler_t::replace)) +
                      " is not supported (this satinflow reads version " +
                      std::to_string(design_json_version) + ")");
-    {
-        // "stitches" is optional: a design that is not sewn has none.
-        json rest = j;
-        rest.erase("stitches");
-        expect_object(rest, root,
-                      {"format", "version", "units", "px_per_mm", "scale", "source", "image", "working",
-                       "skeleton_options", "design_options", "shapes"});
-    }
+    // "stitches" is optional: a design that is not sewn has none.
+    expect_object(j, root,
+                  {"format", "version", "units", "px_per_mm", "scale", "source", "image", "working",
+                   "skeleton_options", "design_options", "shapes"},
+                  {"stitches"});
     if (field(j, "units") != "px") fail(Where(root, "units"), "must be \"px\"");
 
     Design d;

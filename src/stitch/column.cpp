@@ -37,6 +37,21 @@ bool flat(const std::vector<Vec2>& arc, Vec2 a, Vec2 b) {
     return depth < 1.5;
 }
 
+// The stretch of a cap's arc farthest from its rung's line (within a
+// pixel of the deepest point): a square end's edge, a round end's tip. The
+// cap is sewn towards it, so a square end ends on its edge, not in a fan.
+std::pair<size_t, size_t> deepest_stretch(const std::vector<Vec2>& arc, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double len = std::max(norm(d), 1e-12);
+    std::vector<double> depth(arc.size());
+    double deepest = 0;
+    for (size_t k = 0; k < arc.size(); ++k) deepest = std::max(deepest, depth[k] = std::abs(cross(d, arc[k] - a)) / len);
+    size_t i1 = 0, i2 = arc.size() - 1;
+    while (i1 + 1 < arc.size() && depth[i1] < deepest - 1.0) ++i1;
+    while (i2 > i1 && depth[i2] < deepest - 1.0) --i2;
+    return {i1, i2};
+}
+
 std::optional<Column> simple_column(const RailLoop& loop, const std::vector<Chord>& chords) {
     const double L = loop.length();
     struct End {
@@ -107,15 +122,29 @@ std::optional<Column> simple_column(const RailLoop& loop, const std::vector<Chor
     col.width_px = median(widths);
     // The cap at the origin, then between rungs, then the far cap.
     const Rung& first = kept.front();
-    if (!flat(loop.piece(origin + first.hi, origin + L + first.lo, true), pos(first.lo), pos(first.hi)))
-        col.sections.push_back({loop.piece(origin, origin + first.lo, true), loop.piece(origin, origin + first.hi, false)});
+    {
+        // The arc runs from the rung's b end round the cap to its a end.
+        const std::vector<Vec2> arc = loop.piece(origin + first.hi, origin + L + first.lo, true);
+        if (!flat(arc, pos(first.lo), pos(first.hi))) {
+            const auto [i1, i2] = deepest_stretch(arc, pos(first.lo), pos(first.hi));
+            std::vector<Vec2> a(arc.begin() + long(i2), arc.end()), b(arc.begin(), arc.begin() + long(i1) + 1);
+            std::reverse(b.begin(), b.end());
+            col.sections.push_back({std::move(a), std::move(b)});
+        }
+    }
     for (size_t i = 0; i + 1 < kept.size(); ++i)
         col.sections.push_back({loop.piece(origin + kept[i].lo, origin + kept[i + 1].lo, true),
                                 loop.piece(origin + kept[i].hi, origin + kept[i + 1].hi, false)});
     const Rung& last = kept.back();
-    if (!flat(loop.piece(origin + last.lo, origin + last.hi, true), pos(last.lo), pos(last.hi))) {
-        const double mid = (last.lo + last.hi) / 2;
-        col.sections.push_back({loop.piece(origin + last.lo, origin + mid, true), loop.piece(origin + last.hi, origin + mid, false)});
+    {
+        // The arc runs from the rung's a end round the cap to its b end.
+        const std::vector<Vec2> arc = loop.piece(origin + last.lo, origin + last.hi, true);
+        if (!flat(arc, pos(last.lo), pos(last.hi))) {
+            const auto [i1, i2] = deepest_stretch(arc, pos(last.lo), pos(last.hi));
+            std::vector<Vec2> a(arc.begin(), arc.begin() + long(i1) + 1), b(arc.begin() + long(i2), arc.end());
+            std::reverse(b.begin(), b.end());
+            col.sections.push_back({std::move(a), std::move(b)});
+        }
     }
     if (col.sections.empty()) {
         // Only flat caps and one rung: sew across the rung's two sides.

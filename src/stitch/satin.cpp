@@ -25,6 +25,8 @@ std::vector<Zig> zigs(const Column& c, double spacing) {
         const int n = std::max(1, int(std::ceil(std::max(a.length(), b.length()) / spacing)));
         for (int k = out.empty() ? 0 : 1; k <= n; ++k) out.push_back({a.at(double(k) / n), b.at(double(k) / n)});
     }
+    // A ring ends on the rung it began with: sewn once.
+    if (c.ring && out.size() > 1) out.pop_back();
     return out;
 }
 
