@@ -115,24 +115,15 @@ TEST(Sew, SyntheticShapes) {
 
 TEST(Sew, LiberationLettersAt25mm) {
     const std::string chars = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
-    int below = 0;
     for (const char* font : {"LiberationSans-Regular.ttf", "LiberationSans-Bold.ttf", "LiberationSerif-Regular.ttf",
                              "LiberationSerif-Bold.ttf"}) {
         const std::string path = liberation_font(font);
         ASSERT_FALSE(path.empty());
         for (char ch : chars) {
             const Design d = design_of(render_glyph(path, char32_t(ch), 200), 25);
-            const StitchPlan plan = sew_design(d);
-            // What every letter meets today (the targets, 98 % coverage and
-            // 0.5 mm spill, are met by most; see the issue notes).
-            Expect e;
-            e.coverage = 0.96;
-            e.spill_mm = 0.75;
-            expect_sewn_well(d, plan, std::string(font) + " '" + ch + "'", e);
-            below += measure_stitches(plan, d).coverage < 0.98;
+            expect_sewn_well(d, sew_design(d), std::string(font) + " '" + ch + "'");
         }
     }
-    EXPECT_LE(below, 12);
 }
 
 TEST(Sew, SameInputSameStitches) {

@@ -25,7 +25,7 @@ NeedlePath tatami_fill(const std::vector<std::vector<Vec2>>& outline, Vec2 d, co
     for (const auto& loop : outline)
         for (const Vec2& p : loop) lo = std::min(lo, dot(p, n)), hi = std::max(hi, dot(p, n));
     if (!(hi > lo)) return out;
-    double spacing = o.fill_row_spacing_mm * ppm;
+    const double spacing = o.fill_row_spacing_mm * ppm;
     const double step = o.fill_stitch_mm * ppm;
     // Where the outline crosses the row at offset c, as positions along d.
     auto crossings = [&](double c) {
@@ -41,20 +41,6 @@ NeedlePath tatami_fill(const std::vector<std::vector<Vec2>>& outline, Vec2 d, co
         std::sort(xs.begin(), xs.end());
         return xs;
     };
-    // Where most rows are single stitches (narrower than a fill stitch),
-    // the turns at the row ends are under the shortest stitch and go, so
-    // the rows sew as a zig-zag with its points two rows apart on each
-    // side: rows half the satin spacing apart keep it as dense as satin.
-    {
-        std::vector<double> lengths;
-        for (double c = lo + spacing / 2; c < hi; c += spacing) {
-            const auto xs = crossings(c);
-            for (size_t k = 0; k + 1 < xs.size(); k += 2) lengths.push_back(xs[k + 1] - xs[k]);
-        }
-        std::sort(lengths.begin(), lengths.end());
-        if (!lengths.empty() && lengths[lengths.size() / 2] < step)
-            spacing = std::min(spacing, 0.5 * o.zigzag_spacing_mm * ppm);
-    }
     int row = 0;
     Vec2 last{1e300, 1e300};
     for (double c = lo + spacing / 2; c < hi; c += spacing, ++row) {
@@ -67,11 +53,20 @@ NeedlePath tatami_fill(const std::vector<std::vector<Vec2>>& outline, Vec2 d, co
         }
         const double phase = (row % 4) * step / 4;
         for (auto [t0, t1] : pieces) {
+            if (std::abs(t1 - t0) < o.min_stitch_mm * ppm) continue;  // too short to sew
+            const double dir_sign = t1 >= t0 ? 1 : -1;
+            // The turn from the last row would be under the shortest stitch
+            // and dropped; starting the row a little in keeps it, so the
+            // rows' ends stay one row apart.
+            if (last.x < 1e299) {
+                const double hop = distance(last, n * c + d * t0), min_hop = 1.05 * o.min_stitch_mm * ppm;
+                if (hop < min_hop) t0 += dir_sign * std::min(std::sqrt(min_hop * min_hop - hop * hop), 0.5 * std::abs(t1 - t0));
+            }
             const Vec2 start = n * c + d * t0;
             // A short hop to the next row or piece is sewn; a longer one jumps.
             const bool jump = last.x < 1e299 && distance(last, start) > 2 * spacing + 1;
             out.add(start, jump ? StitchRole::jump : StitchRole::fill);
-            const double dir = t1 >= t0 ? 1 : -1;
+            const double dir = dir_sign;
             // Stitch ends on a grid along d shifted by the phase: neighbouring
             // rows' ends do not line up.
             double t = dir > 0 ? std::floor((t0 - phase) / step) * step + phase + step

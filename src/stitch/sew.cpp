@@ -157,17 +157,22 @@ NeedlePath sew_shape(const ShapePlan& sp, Vec2 from, const StitchOptions& o, dou
     return out;
 }
 
-// The direction from p to the first of `pts` (walked from `from` by
-// `step`) at least `min_len` away: lock stitches along it stay on stitching
-// already there.
-Vec2 towards(const std::vector<Vec2>& pts, int from, int step, Vec2 p, double min_len) {
-    for (int k = from; k >= 0 && k < int(pts.size()); k += step)
-        if (distance(pts[k], p) >= min_len) return unit(pts[k] - p);
-    return {1, 0};
+// Where lock stitches at p go: towards the first of `pts` (walked from
+// `from` by `step`) at least `len` away, else the farthest of them, and no
+// farther than it, so they stay on stitching already there or to come.
+std::pair<Vec2, double> towards(const std::vector<Vec2>& pts, int from, int step, Vec2 p, double len) {
+    Vec2 far = p;
+    for (int k = from; k >= 0 && k < int(pts.size()); k += step) {
+        if (distance(pts[k], p) >= len) return {unit(pts[k] - p), len};
+        if (distance(pts[k], p) > distance(far, p)) far = pts[k];
+    }
+    return {unit(far - p), distance(far, p)};
 }
 
 // Lock stitches: back and forth along `dir` from p, ending at p.
-void lock(StitchPlan& plan, Vec2 p, Vec2 dir, double len) {
+void lock(StitchPlan& plan, Vec2 p, std::pair<Vec2, double> way) {
+    const auto [dir, len] = way;
+    if (len <= 0) return;
     for (int k = 0; k < 2; ++k) {
         plan.stitches.push_back({p + dir * len, StitchCommand::stitch, StitchRole::lock});
         plan.stitches.push_back({p, StitchCommand::stitch, StitchRole::lock});
@@ -176,13 +181,17 @@ void lock(StitchPlan& plan, Vec2 p, Vec2 dir, double len) {
 
 // Lock stitches back along the stitching just sewn, then a trim.
 void tie_off(StitchPlan& plan, double len) {
+    // A jump with nothing sewn after it leads nowhere.
+    while (plan.stitches.size() > 1 && plan.stitches.back().command == StitchCommand::jump) plan.stitches.pop_back();
     const Vec2 end = plan.stitches.back().at;
+    // The stitching just sewn, back to where it began (a jump's landing).
     std::vector<Vec2> recent;
     for (size_t k = plan.stitches.size(); k-- > 0 && recent.size() < 64;) {
-        if (plan.stitches[k].command != StitchCommand::stitch) break;
+        if (plan.stitches[k].command == StitchCommand::trim || plan.stitches[k].command == StitchCommand::color_change) break;
         recent.push_back(plan.stitches[k].at);
+        if (plan.stitches[k].command == StitchCommand::jump) break;
     }
-    lock(plan, end, towards(recent, 0, 1, end, len), len);
+    lock(plan, end, towards(recent, 0, 1, end, len));
     plan.stitches.push_back({end, StitchCommand::trim, StitchRole::jump});
 }
 
@@ -254,7 +263,7 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
             plan.stitches.push_back({first, StitchCommand::jump, StitchRole::jump});
             std::vector<Vec2> mm;
             for (size_t k = 0; k < std::min<size_t>(pts.size(), 64); ++k) mm.push_back(pts[k] / ppm);
-            lock(plan, first, towards(mm, 1, 1, first, lock_len), lock_len);
+            lock(plan, first, towards(mm, 1, 1, first, lock_len));
         }
         for (size_t k = 1; k < pts.size(); ++k) {
             const bool jump = best_path.roles[k] == StitchRole::jump;
