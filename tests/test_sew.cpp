@@ -183,3 +183,43 @@ TEST(Sew, InkscapeOpensTheInkstitchSvg) {
     EXPECT_GT(coloured, 100);
     std::filesystem::remove_all(dir);
 }
+
+TEST(Sew, WideRegionsAreSplitOrFilled) {
+    // A bar 12 mm wide: wider than the 7 mm satin limit.
+    const Design d = design_of(rect_mask(400, 130, 10, 10, 390, 120), 12);
+    StitchOptions split;
+    const StitchPlan a = sew_design(d, split);
+    expect_sewn_well(d, a, "split satin");
+    // No satin stitch reaches across: each leg is split under 7 mm, and the
+    // split points of neighbouring legs do not line up.
+    double longest = 0;
+    for (size_t k = 1; k < a.stitches.size(); ++k)
+        if (a.stitches[k].role == StitchRole::satin && a.stitches[k - 1].command == StitchCommand::stitch)
+            longest = std::max(longest, distance(a.stitches[k].at, a.stitches[k - 1].at));
+    EXPECT_LE(longest, 7.0 + 1e-9);
+    StitchOptions fill;
+    fill.wide = WideRegion::tatami_fill;
+    const StitchPlan b = sew_design(d, fill);
+    expect_sewn_well(d, b, "tatami fill");
+    const auto filled = std::count_if(b.stitches.begin(), b.stitches.end(), [](const Stitch& s) { return s.role == StitchRole::fill; });
+    EXPECT_GT(filled, long(b.stitches.size() / 2));
+}
+
+TEST(Sew, UnderlayFollowsTheColumnWidth) {
+    // Narrow, medium and wide bars get centre walk, edge walk, and edge walk
+    // with zig-zag; forcing one works at any width.
+    auto underlay_points = [](const StitchPlan& p) {
+        return std::count_if(p.stitches.begin(), p.stitches.end(), [](const Stitch& s) { return s.role == StitchRole::underlay; });
+    };
+    const Design narrow = design_of(rect_mask(400, 30, 10, 10, 390, 20), 1.1);  // about 1 mm wide
+    const Design wide = design_of(rect_mask(400, 70, 10, 10, 390, 60), 5.1);    // about 5 mm wide
+    const StitchPlan pn = sew_design(narrow), pw = sew_design(wide);
+    EXPECT_GT(underlay_points(pn), 0);
+    EXPECT_GT(underlay_points(pw), underlay_points(pn));
+    StitchOptions none;
+    none.underlay = UnderlayChoice::none;
+    EXPECT_EQ(underlay_points(sew_design(wide, none)), 0);
+    StitchOptions centre;
+    centre.underlay = UnderlayChoice::center_walk;
+    EXPECT_LT(underlay_points(sew_design(wide, centre)), underlay_points(pw));
+}

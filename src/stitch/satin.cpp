@@ -99,7 +99,9 @@ NeedlePath sew_column(const Column& column, const StitchOptions& o, double ppm, 
         // staggered from one leg to the next.
         const double len = distance(last, p);
         if (last.x < 1e299 && len > max_leg) {
-            const int m = int(std::ceil(len / max_leg));
+            // Pieces of len / m, shifted by up to a quarter piece: m leaves
+            // room for the shift under the limit.
+            const int m = int(std::ceil(1.25 * len / max_leg));
             const double shift = (k % 3) / 3.0;
             for (int j = 1; j < m; ++j) out.add(last + (p - last) * ((j - 0.5 + shift * 0.5) / m + 0.25 / m), StitchRole::satin);
         }
