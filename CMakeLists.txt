@@ -24,13 +24,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 
 file(GLOB_RECURSE SATINFLOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(satinflow STATIC ${SATINFLOW_SOURCES})
 target_include_directories(satinflow
   PUBLIC ${CMAKE_SOURCE_DIR}/include
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT)
 target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
 
 add_executable(satinflow_cli cli/main.cpp)

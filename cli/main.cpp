@@ -17,6 +17,7 @@
 #include "io/machine/machine_files.hpp"
 #include "preview/preview.hpp"
 #include "satinflow/sew.hpp"
+#include "satinflow/text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/design_json.hpp"
 #include "io/design_svg.hpp"
@@ -127,12 +128,11 @@ std::string check_text(const Design& d, const QualityReport& q) {
     return t;
 }
 
-int run_digitize(const std::string& input, const DigitizeOptions& opt, const StitchOptions& so, const Outputs& outs,
-                 const std::string& out_dir, bool json) {
-    DigitizeResult r = digitize_file(input, opt);
+// Sews a digitized design and writes every output named `stem`.
+int write_design(DigitizeResult r, const std::string& stem, const StitchOptions& so, const Outputs& outs,
+                 const std::string& out_dir, bool json, const CheckOptions& check) {
     if (outs.sew) r.design.stitches = sew_design(r.design, so);
-    const QualityReport q = check_design(r.design);
-    const std::string stem = fs::path(input).stem().string();
+    const QualityReport q = check_design(r.design, check);
     ensure_directory(out_dir);
     write_design_file((fs::path(out_dir) / (stem + ".design.json")).string(), r.design);
     write_file_atomic(fs::path(out_dir) / (stem + ".design.svg"), design_to_svg(r.design));
@@ -181,8 +181,12 @@ int main(int argc, char** argv) {
 
     DigitizeOptions dg_opt;
     std::string continuity = "global";
-    auto* dg = app.add_subcommand("digitize", "segment boundaries, regions and direction lines of every shape");
-    add_input_options(dg, input, dg_opt.pipeline);
+    StitchOptions st_opt;
+    Outputs outs;
+    std::string formats = "dst,pes,jef,exp,csv", underlay = "auto", wide = "split";
+    // The options of a design: its size, stitches, outputs and the design
+    // stage, shared by digitize and text.
+    auto add_design_options = [&](CLI::App* dg) {
     dg->add_option("-o,--output", out_dir, "output folder (made if missing)");
     dg->add_option("--width-mm", dg_opt.width_mm, "width of the shapes' bounding box in mm (sets the size)")
         ->check(CLI::Range(1.0, 10000.0));
@@ -192,9 +196,6 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1.0, 100000.0));
     dg->add_option("--px-per-mm", dg_opt.px_per_mm, "working pixels per millimetre, when no size is given")
         ->check(CLI::Range(0.01, 10000.0))->capture_default_str();
-    StitchOptions st_opt;
-    Outputs outs;
-    std::string formats = "dst,pes,jef,exp,csv", underlay = "auto", wide = "split";
     dg->add_option("--format", formats, "machine files to write, comma-separated: dst, pes, jef, exp, csv")
         ->capture_default_str();
     dg->add_flag("!--no-stitches", outs.sew, "only the design: no stitches, machine files or preview");
@@ -231,6 +232,19 @@ int main(int argc, char** argv) {
                    "degrees between two skeleton curves above which their joint gets a direction line")
         ->check(CLI::Range(0.0, 180.0))->capture_default_str();
     dg->add_flag("--json", json, "print the quality check as JSON on standard output");
+    };
+    auto* dg = app.add_subcommand("digitize", "segment boundaries, regions, direction lines, stitches and machine files of every shape");
+    add_input_options(dg, input, dg_opt.pipeline);
+    add_design_options(dg);
+
+    TextOptions tx_opt;
+    std::string text, name = "text";
+    auto* tx = app.add_subcommand("text", "lettering: text in a font, digitized and sewn");
+    tx->add_option("TEXT", text, "the text (UTF-8; \\n in the shell's $'...' for a new line)")->required();
+    tx->add_option("--font", tx_opt.font, "a font file, or an installed family (fontconfig)")->capture_default_str();
+    tx->add_option("--name", name, "the outputs' file name")->capture_default_str();
+    tx->add_option("--threads", dg_opt.pipeline.threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+    add_design_options(tx);
 
     CheckOptions ck_opt;
     std::string design_path;
@@ -255,7 +269,7 @@ int main(int argc, char** argv) {
 
     try {
         if (sk->parsed()) return run_skeleton(input, sk_opt, out_dir, json);
-        if (dg->parsed()) {
+        if (dg->parsed() || tx->parsed()) {
             dg_opt.design.continuity = continuity == "tangent" ? ContinuityRule::tangent : ContinuityRule::global;
             st_opt.underlay = underlay == "none"         ? UnderlayChoice::none
                               : underlay == "center"     ? UnderlayChoice::center_walk
@@ -271,7 +285,18 @@ int main(int argc, char** argv) {
                     throw InputError("--format: unknown format \"" + f + "\" (dst, pes, jef, exp, csv)");
                 outs.formats.push_back(f);
             }
-            return run_digitize(input, dg_opt, st_opt, outs, out_dir, json);
+            if (dg->parsed()) return write_design(digitize_file(input, dg_opt), fs::path(input).stem().string(), st_opt, outs, out_dir, json, {});
+            // Lettering: 10 mm tall unless a size is given.
+            const RenderedText rendered = render_text(text, tx_opt);
+            for (char32_t c : rendered.missing)
+                std::fprintf(stderr, "satinflow: warning: %s has no glyph for U+%04X; it is left out\n",
+                             fs::path(rendered.font_file).filename().string().c_str(), unsigned(c));
+            if (dg_opt.width_mm <= 0 && dg_opt.height_mm <= 0 && dg_opt.dpi <= 0) dg_opt.height_mm = 10;
+            DigitizeResult r = digitize_image(rendered.image, dg_opt);
+            r.design.source = "text in " + fs::path(rendered.font_file).filename().string();
+            CheckOptions lettering;
+            lettering.lettering = true;
+            return write_design(std::move(r), name, st_opt, outs, out_dir, json, lettering);
         }
         return run_check(design_path, ck_opt, json, strict);
     } catch (const InputError& e) {

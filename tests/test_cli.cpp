@@ -294,3 +294,51 @@ TEST(Cli, DigitizeSinglePixel) {
     EXPECT_EQ(d["shapes"][0]["direction_lines"][0]["kind"], "no_skeleton");
     fs::remove_all(dir);
 }
+
+TEST(Cli, TextInAFont) {
+    fs::path dir = temp_dir("text");
+    for (double h : {10.0, 30.0}) {
+        const fs::path out = dir / std::to_string(int(h));
+        CliRun r = run_cli("text Satin --font 'Liberation Serif' --height-mm " + std::to_string(h) + " -o " + out.string() +
+                               " --json",
+                           dir);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const auto q = nlohmann::json::parse(r.out);
+        EXPECT_EQ(q["category"], "lettering");
+        EXPECT_EQ(q["shapes"], 6);  // S, a, t, i and its dot, n
+        EXPECT_EQ(q["error3_crossings"], 0);
+        EXPECT_EQ(q["error4_regions_without_lines"], 0);
+        EXPECT_GT(q["coverage"].get<double>(), 0.98);
+        // The shapes' bounding box is the height asked for, to a pixel.
+        const auto d = nlohmann::json::parse(slurp(out / "text.design.json"));
+        const double ppm = d["px_per_mm"];
+        int y0 = 1 << 30, y1 = -(1 << 30);
+        for (const auto& s : d["shapes"]) {
+            const int oy = s["labels"]["origin"][1], w = s["labels"]["width"];
+            long i = 0;
+            for (const auto& run : s["labels"]["runs"]) {
+                const int v = run[0], n = run[1];
+                if (v >= 0) {
+                    y0 = std::min(y0, int(i / w) + oy);
+                    y1 = std::max(y1, int((i + n - 1) / w) + oy);
+                }
+                i += n;
+            }
+        }
+        EXPECT_NEAR((y1 - y0 + 1) / ppm, h, 1.0 / ppm);
+        EXPECT_TRUE(fs::exists(out / "text.dst"));
+    }
+    // A character the font lacks: a warning, the rest sewn.
+    CliRun r = run_cli("text 'ab\xe4\xb8\xad' --font 'Liberation Sans' -o " + (dir / "m").string(), dir);  // U+4E2D
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("U+4E2D"), std::string::npos) << r.err;
+    // Nothing to sew, and no such font: one-line errors, exit code 2.
+    for (const std::string& bad : {std::string("text '' -o x"), std::string("text '   ' -o x"),
+                                   std::string("text x --font 'No Such Family' -o x")}) {
+        r = run_cli(bad, dir);
+        EXPECT_EQ(r.code, 2) << bad;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    }
+    fs::remove_all(dir);
+}

@@ -1,0 +1,30 @@
+// Lettering: text set in a font (FreeType, with HarfBuzz shaping: kerning,
+// ligatures, any script the font covers; fontconfig for family names),
+// rendered as an image whose glyphs are the shapes of the design.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "satinflow/image.hpp"
+
+namespace satinflow {
+
+struct TextOptions {
+    std::string font = "Liberation Serif";  // a font file, or a family name for fontconfig
+    int em_px = 240;                         // rendering size: pixels per em
+    double line_spacing = 1.25;              // baseline to baseline, in ems
+    size_t max_chars = 10000;
+};
+
+struct RenderedText {
+    Image image;                 // grey: glyphs white on black, with a margin
+    std::string font_file;       // the font used
+    std::vector<char32_t> missing;  // characters the font has no glyph for
+};
+
+// Lines are separated by '\n'. Throws InputError for empty text, text over
+// max_chars, invalid UTF-8, or a font that cannot be found or read.
+RenderedText render_text(const std::string& utf8, const TextOptions& options = {});
+
+}  // namespace satinflow

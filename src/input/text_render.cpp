@@ -1,0 +1,180 @@
+// Text to an image: each line shaped by HarfBuzz with the font's own
+// metrics (FreeType), glyphs rendered anti-aliased by FreeType and laid on
+// a canvas at their shaped positions, lines a fixed spacing apart.
+#include <fontconfig/fontconfig.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include <hb-ft.h>
+#include <hb.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "satinflow/error.hpp"
+#include "satinflow/text.hpp"
+
+namespace satinflow {
+namespace {
+
+// A family name to a font file through fontconfig; empty when none matches
+// the family itself (fontconfig would otherwise substitute any font).
+std::string font_file_for(const std::string& family) {
+    if (!FcInit()) return {};
+    FcPattern* pat = FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
+    if (!pat) return {};
+    FcConfigSubstitute(nullptr, pat, FcMatchPattern);
+    FcDefaultSubstitute(pat);
+    FcResult result;
+    FcPattern* match = FcFontMatch(nullptr, pat, &result);
+    std::string file;
+    FcChar8* path = nullptr;
+    FcChar8* found_family = nullptr;
+    if (match && FcPatternGetString(match, FC_FILE, 0, &path) == FcResultMatch &&
+        FcPatternGetString(match, FC_FAMILY, 0, &found_family) == FcResultMatch) {
+        std::string a = reinterpret_cast<const char*>(found_family), b = family;
+        auto lower = [](std::string s) {
+            for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+            return s;
+        };
+        // Only the family asked for (a style after ':' or '-' may follow).
+        if (lower(b).rfind(lower(a), 0) == 0) file = reinterpret_cast<const char*>(path);
+    }
+    if (match) FcPatternDestroy(match);
+    FcPatternDestroy(pat);
+    return file;
+}
+
+// UTF-8 to code points; throws on malformed input.
+std::vector<char32_t> decode_utf8(const std::string& s) {
+    std::vector<char32_t> out;
+    for (size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        int len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+        if (len == 0 || i + len > s.size()) throw InputError("text: not valid UTF-8");
+        char32_t cp = len == 1 ? c : c & (0x7f >> len);
+        for (int k = 1; k < len; ++k) {
+            const auto d = static_cast<unsigned char>(s[i + k]);
+            if ((d >> 6) != 2) throw InputError("text: not valid UTF-8");
+            cp = (cp << 6) | (d & 0x3f);
+        }
+        if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10ffff)) ||
+            (cp >= 0xd800 && cp <= 0xdfff))
+            throw InputError("text: not valid UTF-8");
+        out.push_back(cp);
+        i += len;
+    }
+    return out;
+}
+
+struct FtLibrary {
+    FT_Library lib = nullptr;
+    FtLibrary() {
+        if (FT_Init_FreeType(&lib)) throw std::runtime_error("FreeType cannot start");
+    }
+    ~FtLibrary() { FT_Done_FreeType(lib); }
+};
+
+}  // namespace
+
+RenderedText render_text(const std::string& utf8, const TextOptions& o) {
+    const std::vector<char32_t> text = decode_utf8(utf8);
+    if (text.size() > o.max_chars) throw InputError("text: over " + std::to_string(o.max_chars) + " characters");
+    bool any = false;
+    for (char32_t c : text) any = any || (c != '\n' && c != ' ' && c != '\t' && c != '\r');
+    if (!any) throw InputError("text: nothing to sew (the text is empty)");
+
+    RenderedText out;
+    out.font_file = std::filesystem::exists(o.font) ? o.font : font_file_for(o.font);
+    if (out.font_file.empty()) throw InputError("text: no font \"" + o.font + "\" (a font file or an installed family)");
+
+    FtLibrary ft;
+    FT_Face face = nullptr;
+    if (FT_New_Face(ft.lib, out.font_file.c_str(), 0, &face) || !face)
+        throw InputError("text: cannot read the font " + out.font_file);
+    std::unique_ptr<FT_FaceRec_, decltype(&FT_Done_Face)> face_guard(face, FT_Done_Face);
+    if (FT_Set_Pixel_Sizes(face, 0, FT_UInt(o.em_px))) throw InputError("text: the font " + out.font_file + " has no scalable size");
+    hb_font_t* font = hb_ft_font_create_referenced(face);
+    std::unique_ptr<hb_font_t, decltype(&hb_font_destroy)> font_guard(font, hb_font_destroy);
+
+    // Shape every line; glyphs with their pen positions (pixels, y down,
+    // baseline of line k at k * spacing).
+    struct Placed {
+        unsigned glyph;
+        double x, y;
+    };
+    std::vector<Placed> placed;
+    std::vector<std::vector<char32_t>> lines(1);
+    for (char32_t c : text) {
+        if (c == '\n') lines.emplace_back();
+        else if (c != '\r') lines.back().push_back(c);
+    }
+    const double spacing = o.line_spacing * o.em_px;
+    for (size_t li = 0; li < lines.size(); ++li) {
+        const auto& line = lines[li];
+        if (line.empty()) continue;
+        hb_buffer_t* buf = hb_buffer_create();
+        std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buf_guard(buf, hb_buffer_destroy);
+        hb_buffer_add_utf32(buf, reinterpret_cast<const uint32_t*>(line.data()), int(line.size()), 0, int(line.size()));
+        hb_buffer_guess_segment_properties(buf);
+        hb_shape(font, buf, nullptr, 0);
+        unsigned n = 0;
+        const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
+        const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
+        double x = 0;
+        for (unsigned k = 0; k < n; ++k) {
+            if (info[k].codepoint == 0) {
+                const char32_t c = line[info[k].cluster];
+                if (c != ' ' && c != '\t' && std::find(out.missing.begin(), out.missing.end(), c) == out.missing.end())
+                    out.missing.push_back(c);
+            } else {
+                placed.push_back({info[k].codepoint, x + pos[k].x_offset / 64.0, li * spacing - pos[k].y_offset / 64.0});
+            }
+            x += pos[k].x_advance / 64.0;
+        }
+    }
+
+    // Render, first to find the extent, then onto the canvas.
+    struct Bitmap {
+        int left, top, w, h;
+        std::vector<uint8_t> px;
+    };
+    std::vector<Bitmap> bitmaps;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const Placed& p : placed) {
+        if (FT_Load_Glyph(face, p.glyph, FT_LOAD_DEFAULT) || FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL)) continue;
+        const FT_Bitmap& b = face->glyph->bitmap;
+        Bitmap bm;
+        bm.left = int(std::lround(p.x)) + face->glyph->bitmap_left;
+        bm.top = int(std::lround(p.y)) - face->glyph->bitmap_top;
+        bm.w = int(b.width);
+        bm.h = int(b.rows);
+        if (bm.w == 0 || bm.h == 0) continue;
+        bm.px.resize(size_t(bm.w) * bm.h);
+        for (int r = 0; r < bm.h; ++r)
+            std::copy_n(b.buffer + ptrdiff_t(r) * b.pitch, bm.w, bm.px.begin() + ptrdiff_t(r) * bm.w);
+        x0 = std::min(x0, double(bm.left)), y0 = std::min(y0, double(bm.top));
+        x1 = std::max(x1, double(bm.left + bm.w)), y1 = std::max(y1, double(bm.top + bm.h));
+        bitmaps.push_back(std::move(bm));
+    }
+    if (bitmaps.empty()) throw InputError("text: the font has no glyph for any of the characters");
+    const int margin = 4;
+    const double width = x1 - x0 + 2 * margin, height = y1 - y0 + 2 * margin;
+    if (width * height > 1e8) throw InputError("text: the rendered text would be over 1e8 pixels");
+    Image& img = out.image;
+    img.width = int(width);
+    img.height = int(height);
+    img.channels = 1;
+    img.samples.assign(size_t(img.width) * img.height, 0);
+    for (const Bitmap& bm : bitmaps)
+        for (int r = 0; r < bm.h; ++r)
+            for (int c = 0; c < bm.w; ++c) {
+                const int X = bm.left - int(x0) + margin + c, Y = bm.top - int(y0) + margin + r;
+                uint16_t& v = img.samples[size_t(Y) * img.width + X];
+                v = std::max<uint16_t>(v, uint16_t(bm.px[size_t(r) * bm.w + c] * 257));
+            }
+    return out;
+}
+
+}  // namespace satinflow
