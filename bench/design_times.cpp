@@ -19,6 +19,9 @@
 // machine file (DST, PES, JEF, EXP, CSV, in memory), median time and
 // stitches per second.
 //
+// Part 4: a 20-letter word at 20 mm in Liberation Serif, from the text to
+// the DST bytes, one thread.
+//
 // Prints one JSON object per line, then tables.
 #include <algorithm>
 #include <chrono>
@@ -41,6 +44,7 @@
 #include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/sew.hpp"
+#include "satinflow/text.hpp"
 #include "util/process_setup.hpp"
 
 namespace fs = std::filesystem;
@@ -151,6 +155,33 @@ nlohmann::json stitches_and_writers(const fs::path& png, int repeat) {
     return j;
 }
 
+// Part 4: a 20-letter word at 20 mm, from the text to the DST bytes.
+nlohmann::json word_to_dst(int repeat) {
+    const std::string word = "Embroiderysatinflows";  // 20 letters
+    std::vector<double> ms;
+    size_t stitches = 0;
+    for (int r = 0; r < repeat; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        TextOptions to;
+        to.font = "Liberation Serif";
+        const RenderedText text = render_text(word, to);
+        DigitizeOptions o = one_thread();
+        o.height_mm = 20;
+        const DigitizeResult res = digitize_image(text.image, o);
+        const StitchPlan plan = sew_design(res.design);
+        const std::string dst = dst_bytes(plan, "word");
+        ms.push_back(ms_since(t0));
+        stitches = 0;
+        for (const auto& st : plan.stitches) stitches += st.command == StitchCommand::stitch;
+    }
+    nlohmann::json j;
+    j["part"] = "word";
+    j["input"] = word + " at 20 mm, Liberation Serif";
+    j["stitches"] = stitches;
+    j["ms"] = median(ms);
+    return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -212,6 +243,9 @@ int main(int argc, char** argv) {
         rows.push_back(stitches_and_writers(dense, repeat));
         std::printf("%s\n", rows.back().dump().c_str());
 
+        rows.push_back(word_to_dst(repeat));
+        std::printf("%s\n", rows.back().dump().c_str());
+
         std::printf("\nSegmentation and direction lines next to the skeleton (one thread, median of %d):\n", repeat);
         std::printf("  %-16s %12s %10s %7s\n", "input", "skeleton ms", "design ms", "share");
         double worst = 0;
@@ -240,6 +274,10 @@ int main(int argc, char** argv) {
                         r["input"].get<std::string>().c_str(), repeat, r["stitches"].get<size_t>(), r["bytes"].get<size_t>(),
                         r["ms"].get<double>(), r["stitches_per_s"].get<double>());
         }
+        for (const auto& r : rows)
+            if (r["part"] == "word")
+                std::printf("\nA 20-letter word, text to DST bytes (one thread, median of %d): %s, %zu stitches, %.2f ms\n",
+                            repeat, r["input"].get<std::string>().c_str(), r["stitches"].get<size_t>(), r["ms"].get<double>());
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "satinflow_design_times: %s\n", e.what());
