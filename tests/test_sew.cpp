@@ -223,3 +223,21 @@ TEST(Sew, UnderlayFollowsTheColumnWidth) {
     centre.underlay = UnderlayChoice::center_walk;
     EXPECT_LT(underlay_points(sew_design(wide, centre)), underlay_points(pw));
 }
+
+TEST(Sew, SilhouettesAt80mm) {
+    // Every shared image, 80 mm wide: covered, and no needle point farther
+    // off the shape than the pull compensation plus 0.2 mm.
+    const StitchOptions o;
+    int n = 0;
+    for (const auto& p : shared_images()) {
+        DigitizeOptions d;
+        d.pipeline.threads = 1;
+        d.width_mm = 80;
+        const Design design = digitize_file(p.string(), d).design;
+        Expect e;
+        e.spill_mm = o.pull_compensation_mm + 0.2;
+        expect_sewn_well(design, sew_design(design, o), p.filename().string(), e);
+        ++n;
+    }
+    EXPECT_GT(n, 10);
+}

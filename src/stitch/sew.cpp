@@ -52,6 +52,33 @@ bool stays_inside(const ShapeDesign& s, const NeedlePath& p) {
     return out <= legs / 100;
 }
 
+// Whether p lies within `tol` pixels of the shape (a shape pixel is the
+// unit square around its centre).
+bool within(const ShapeDesign& s, Vec2 p, double tol) {
+    if (inside(s, p)) return true;
+    const int r = int(std::ceil(tol + 0.5));
+    const int cx = int(std::lround(p.x)), cy = int(std::lround(p.y));
+    for (int y = cy - r; y <= cy + r; ++y)
+        for (int x = cx - r; x <= cx + r; ++x) {
+            const Vec2 c{double(x), double(y)};
+            const double dx = std::max(0.0, std::abs(p.x - c.x) - 0.5), dy = std::max(0.0, std::abs(p.y - c.y) - 0.5);
+            if (dx * dx + dy * dy <= tol * tol && inside(s, c)) return true;
+        }
+    return false;
+}
+
+// Needle points farther off the shape than `tol` (where a rail strays, at
+// a thin tip) are pulled back along their stitch towards the point before.
+void pull_inside(const ShapeDesign& s, NeedlePath& path, double tol) {
+    for (size_t k = 1; k < path.points.size(); ++k) {
+        Vec2& p = path.points[k];
+        if (within(s, p, tol)) continue;
+        const Vec2 q = path.points[k - 1];
+        const int steps = std::max(1, int(std::ceil(distance(p, q) * 2)));
+        for (int i = 1; i <= steps && !within(s, p, tol); ++i) p = path.points[k] + (q - path.points[k]) * (double(i) / steps);
+    }
+}
+
 // A region's stitching, made once: one or two ways to sew it (a column from
 // either end).
 struct RegionPlan {
@@ -83,6 +110,11 @@ RegionPlan plan_region(const ShapeDesign& s, const Region& r, const StitchOption
     if (col && (col->width_px <= o.max_satin_width_mm * ppm || o.wide == WideRegion::split_satin)) {
         NeedlePath fwd = sew_column(*col, o, ppm, false);
         NeedlePath back = sew_column(*col, o, ppm, true);
+        // Pull compensation may take a needle point past the edge by half
+        // its width; a little more is tolerated (embroidery.md: 0.2 mm).
+        const double tol = (o.pull_compensation_mm / 2 + 0.15) * ppm;
+        pull_inside(s, fwd, tol);
+        pull_inside(s, back, tol);
         if (!fwd.points.empty() && !back.points.empty() && stays_inside(s, fwd)) {
             plan.ways.push_back(std::move(fwd));
             plan.ways.push_back(std::move(back));
