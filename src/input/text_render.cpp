@@ -8,6 +8,7 @@
 #include <hb.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -21,13 +22,17 @@ namespace {
 // A family name to a font file through fontconfig; empty when none matches
 // the family itself (fontconfig would otherwise substitute any font).
 std::string font_file_for(const std::string& family) {
-    if (!FcInit()) return {};
+    // A configuration of our own, destroyed after the lookup: nothing of
+    // fontconfig's stays behind.
+    FcConfig* config = FcInitLoadConfigAndFonts();
+    if (!config) return {};
+    std::unique_ptr<FcConfig, decltype(&FcConfigDestroy)> config_guard(config, FcConfigDestroy);
     FcPattern* pat = FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
     if (!pat) return {};
-    FcConfigSubstitute(nullptr, pat, FcMatchPattern);
+    FcConfigSubstitute(config, pat, FcMatchPattern);
     FcDefaultSubstitute(pat);
     FcResult result;
-    FcPattern* match = FcFontMatch(nullptr, pat, &result);
+    FcPattern* match = FcFontMatch(config, pat, &result);
     std::string file;
     FcChar8* path = nullptr;
     FcChar8* found_family = nullptr;
