@@ -38,6 +38,7 @@
 #include "io/design_svg.hpp"
 #include "io/machine/machine_files.hpp"
 #include "mask_png.hpp"
+#include "timing.hpp"
 #include "synthetic.hpp"
 #include "satinflow/check.hpp"
 #include "satinflow/design.hpp"
@@ -52,15 +53,8 @@ using namespace satinflow;
 
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using bench::median;
+using bench::ms_since;
 
 fs::path shared_data() {
     if (const char* env = std::getenv("SATINFLOW_BENCH_DATA")) return env;

@@ -41,6 +41,7 @@
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
 #include "mask_png.hpp"
+#include "timing.hpp"
 #include "synthetic.hpp"
 #include "util/process_setup.hpp"
 
@@ -50,6 +51,8 @@ namespace fs = std::filesystem;
 using namespace satinflow;
 
 namespace {
+
+using bench::median;
 
 void usage(std::FILE* f) {
     std::fprintf(f,
@@ -80,13 +83,6 @@ int64_t peak_rss_bytes() {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     return int64_t(ru.ru_maxrss) * 1024;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 void write_synthetic_png(const fs::path& path, int n) {

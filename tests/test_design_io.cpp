@@ -29,10 +29,13 @@
 #include "io/skeleton_svg.hpp"
 #include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace satinflow;
+using satinflow::test::count_of;
+using satinflow::test::read_text;
 
 namespace {
 
@@ -216,19 +219,6 @@ Design make_design() {
     empty.index = 2;
     d.shapes.push_back(empty);
     return d;
-}
-
-size_t count_of(const std::string& hay, const std::string& needle) {
-    size_t n = 0;
-    for (size_t p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
-    return n;
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 // The message of the InputError design_from_json throws, "no error" when it

@@ -20,10 +20,13 @@
 #include "io/skeleton_json.hpp"
 #include "io/skeleton_svg.hpp"
 #include "satinflow/error.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace satinflow;
+using satinflow::test::count_of;
+using satinflow::test::read_text;
 
 namespace {
 
@@ -141,19 +144,6 @@ SkeletonResult make_result() {
 
     r.shapes.push_back(std::move(s));
     return r;
-}
-
-size_t count_of(const std::string& hay, const std::string& needle) {
-    size_t n = 0;
-    for (size_t p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
-    return n;
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 // The repository root, for docs/; empty when it cannot be found.

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -138,6 +140,21 @@ inline std::string liberation_font(const std::string& file) {
         if (std::filesystem::exists(p)) return p;
     }
     return {};
+}
+
+// How often `needle` occurs in `hay` (overlapping occurrences count).
+inline size_t count_of(const std::string& hay, const std::string& needle) {
+    size_t n = 0;
+    for (size_t p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
+    return n;
+}
+
+// A file's bytes (empty when it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
 }
 
 // A glyph rendered at `pixel_height` and rotated by `degrees`, with a margin,
