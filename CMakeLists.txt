@@ -25,16 +25,18 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 
 file(GLOB_RECURSE SATINFLOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(satinflow STATIC ${SATINFLOW_SOURCES})
 target_include_directories(satinflow
   PUBLIC ${CMAKE_SOURCE_DIR}/include
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT)
+target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT PkgConfig::RSVG)
 target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
 
-add_executable(satinflow_cli cli/main.cpp)
+file(GLOB SATINFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
+add_executable(satinflow_cli ${SATINFLOW_CLI_SOURCES})
 set_target_properties(satinflow_cli PROPERTIES OUTPUT_NAME satinflow)
 target_include_directories(satinflow_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(satinflow_cli PRIVATE satinflow CLI11::CLI11)
