@@ -4,6 +4,7 @@
 // 3 an output could not be written; 4 `check --strict` found errors.
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -89,9 +90,30 @@ void print_design_summary(const DigitizeResult& r, const QualityReport& q) {
                     s.index, (long long)s.area, branch, s.segment_boundaries.size(), s.regions.size(),
                     s.direction_lines.size(), s.skeleton_vanished ? " (no usable skeleton)" : "");
     }
+    for (const auto& l : d.layers) {
+        int shapes = 0;
+        for (const auto& s : d.shapes) shapes += s.layer == l.id;
+        std::printf("  layer %d: thread %s (%u, %u, %u)%s, %d shape%s\n", l.id, l.thread.name.c_str(), l.thread.r, l.thread.g,
+                    l.thread.b, l.from_image ? "" : " (grey image: default thread)", shapes, shapes == 1 ? "" : "s");
+    }
+    if (d.specks.shapes || d.specks.holes)
+        std::printf("  specks under %g mm2: %d dropped (%lld px), %d pinholes filled (%lld px)\n", d.min_area_mm2,
+                    d.specks.shapes, (long long)d.specks.shape_pixels, d.specks.holes, (long long)d.specks.hole_pixels);
     std::printf("%s", quality_to_text(q).c_str());
     std::printf("  time: skeleton %.2f ms, segmentation and direction lines %.2f ms (sums over shapes); wall %.2f ms\n",
                 r.skeleton_ms, r.design_ms, r.skeleton.wall_ms + r.design_wall_ms);
+}
+
+// "#RRGGBB" (or without the #) as a thread.
+Thread parse_thread(const std::string& text) {
+    const std::string hex = !text.empty() && text[0] == '#' ? text.substr(1) : text;
+    if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+        throw InputError("--thread-color: \"" + text + "\" is not #RRGGBB");
+    const unsigned long v = std::stoul(hex, nullptr, 16);
+    Thread t{uint8_t(v >> 16), uint8_t(v >> 8), uint8_t(v), "#" + hex};
+    for (auto& c : t.name) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (t.r == 20 && t.g == 60 && t.b == 160) t.name = "satinflow blue";
+    return t;
 }
 
 int run_skeleton(const std::string& input, const PipelineOptions& opt, const std::string& out_dir, bool json) {
@@ -183,7 +205,7 @@ int main(int argc, char** argv) {
     std::string continuity = "global";
     StitchOptions st_opt;
     Outputs outs;
-    std::string formats = "dst,pes,jef,exp,csv", underlay = "auto", wide = "split";
+    std::string formats = "dst,pes,jef,exp,csv", underlay = "auto", wide = "split", thread_colour = "#143ca0";
     // The options of a design: its size, stitches, outputs and the design
     // stage, shared by digitize and text.
     auto add_design_options = [&](CLI::App* dg) {
@@ -196,6 +218,14 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1.0, 100000.0));
     dg->add_option("--px-per-mm", dg_opt.px_per_mm, "working pixels per millimetre, when no size is given")
         ->check(CLI::Range(0.01, 10000.0))->capture_default_str();
+    dg->add_option("--colors", dg_opt.colors.colors, "thread colours: 0 finds them, N keeps the N most used")
+        ->check(CLI::Range(0, 256))->capture_default_str();
+    dg->add_option("--color-tolerance", dg_opt.colors.tolerance, "colours closer than this (Delta E) are one thread")
+        ->check(CLI::Range(1.0, 100.0))->capture_default_str();
+    dg->add_option("--min-area", dg_opt.colors.min_area_mm2, "specks and pinholes under this many mm2 are dropped")
+        ->check(CLI::Range(0.0, 1e6))->capture_default_str();
+    dg->add_option("--thread-color", thread_colour, "thread of a grey image or of text, #RRGGBB")
+        ->capture_default_str();
     dg->add_option("--format", formats, "machine files to write, comma-separated: dst, pes, jef, exp, csv")
         ->capture_default_str();
     dg->add_flag("!--no-stitches", outs.sew, "only the design: no stitches, machine files or preview");
@@ -277,6 +307,7 @@ int main(int argc, char** argv) {
                               : underlay == "edge-zigzag" ? UnderlayChoice::edge_zigzag
                                                           : UnderlayChoice::automatic;
             st_opt.wide = wide == "fill" ? WideRegion::tatami_fill : WideRegion::split_satin;
+            dg_opt.thread = parse_thread(thread_colour);
             outs.formats.clear();
             std::stringstream ss(formats);
             for (std::string f; std::getline(ss, f, ',');) {
@@ -292,6 +323,7 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "satinflow: warning: %s has no glyph for U+%04X; it is left out\n",
                              fs::path(rendered.font_file).filename().string().c_str(), unsigned(c));
             if (dg_opt.width_mm <= 0 && dg_opt.height_mm <= 0 && dg_opt.dpi <= 0) dg_opt.height_mm = 10;
+            dg_opt.one_layer = true;
             DigitizeResult r = digitize_image(rendered.image, dg_opt);
             r.design.source = "text in " + fs::path(rendered.font_file).filename().string();
             CheckOptions lettering;

@@ -284,7 +284,13 @@ TEST(Cli, DigitizeSinglePixel) {
     std::string px(25, '\0');
     px[12] = '\xff';
     write_bytes(dir / "one.pgm", "P5\n5 5\n255\n" + px);
+    // Under the speck limit (0.1 mm2 = 10 pixels at 10 px/mm) it is dropped,
+    // and nothing is left.
     CliRun r = run_cli("digitize " + (dir / "one.pgm").string() + " -o " + dir.string() + " --json", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "satinflow: no shape left: all 1 shapes are specks under 0.1 mm2 (--min-area)\n");
+    EXPECT_FALSE(fs::exists(dir / "one.design.json"));
+    r = run_cli("digitize " + (dir / "one.pgm").string() + " -o " + dir.string() + " --json --min-area 0", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const auto q = nlohmann::json::parse(r.out);
     EXPECT_EQ(q["regions"], 1);

@@ -214,9 +214,13 @@ Design make_design() {
     d.options.long_curve_px = 0.1;
     d.options.long_cut_curve_px = 40.000000000000007;
     d.options.joint_angle_deg = 30.0;
+    d.layers = {{0, {20, 60, 160, "satinflow blue"}, false}, {1, {200, 30, 40, "#c81e28"}, true}};
+    d.min_area_mm2 = 0.1;
+    d.specks = {3, 17, 1, 2};
     d.shapes = {make_shape0(), make_shape1()};
     ShapeDesign empty;  // no regions, a 0 x 0 label image
     empty.index = 2;
+    empty.layer = 1;
     d.shapes.push_back(empty);
     return d;
 }
@@ -320,7 +324,10 @@ TEST_F(DesignIo, Deterministic) {
 TEST_F(DesignIo, Layout) {
     const json j = design_to_json(make_design());
     EXPECT_EQ(j["format"], "satinflow-design");
-    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["version"], 2);
+    EXPECT_EQ(j["layers"][1], json::parse(R"({"id": 1, "thread": {"r": 200, "g": 30, "b": 40, "name": "#c81e28"}, "from_image": true})"));
+    EXPECT_EQ(j["specks"]["shapes"], 3);
+    EXPECT_EQ(j["shapes"][2]["layer"], 1);
     EXPECT_EQ(j["units"], "px");
     EXPECT_EQ(j["px_per_mm"].get<double>(), 300.0 / 25.4);
     EXPECT_EQ(j["scale"], 2.5);
@@ -444,8 +451,12 @@ TEST_F(DesignIo, SchemaValidation) {
     std::vector<std::function<void(json&)>> breaks = {
         [](json& j) { j.erase("px_per_mm"); },
         [](json& j) { j["format"] = "satinflow-skeleton"; },
-        [](json& j) { j["version"] = 2; },
+        [](json& j) { j["version"] = 1; },
         [](json& j) { j["units"] = "mm"; },
+        [](json& j) { j.erase("layers"); },
+        [](json& j) { j["layers"][0]["thread"]["r"] = 256; },
+        [](json& j) { j["shapes"][0].erase("layer"); },
+        [](json& j) { j["specks"]["shapes"] = -1; },
         [](json& j) { j["extra"] = 1; },
         [](json& j) { j["px_per_mm"] = 0; },
         [](json& j) { j["scale"] = nullptr; },
@@ -527,10 +538,13 @@ TEST_F(DesignIo, BrokenDocuments) {
         {[](json& j) { j.erase("format"); }, "design file: format must be \"satinflow-design\""},
         {[](json& j) { j["format"] = "satinflow-skeleton"; },
          "design file: format must be \"satinflow-design\""},
-        {[](json& j) { j["version"] = 2; },
-         "design file: version 2 is not supported (this satinflow reads version 1)"},
-        {[](json& j) { j["version"] = "1"; },
-         "design file: version \"1\" is not supported (this satinflow reads version 1)"},
+        {[](json& j) { j["version"] = 1; },
+         "design file: version 1 is not supported (this satinflow reads version 2)"},
+        {[](json& j) { j["version"] = "2"; },
+         "design file: version \"2\" is not supported (this satinflow reads version 2)"},
+        {[](json& j) { j["shapes"][0]["layer"] = 2; }, "design file: shapes[0].layer out of range"},
+        {[](json& j) { j["shapes"][0]["layer"] = 1; }, "design file: shapes[1].layer must not be below the shape before it"},
+        {[](json& j) { j["layers"][1]["id"] = 0; }, "design file: layers[1].id must equal its index 1"},
         {[](json& j) { j["units"] = "mm"; }, "design file: units must be \"px\""},
         // Missing and unknown keys.
         {[](json& j) { j.erase("shapes"); }, "design file: shapes missing"},
@@ -741,7 +755,7 @@ TEST_F(DesignIo, FileErrors) {
     // Deep nesting that is JSON but not a design: neither the parser nor
     // the reader may recurse on it.
     const fs::path deep = dir_ / "deep.json";
-    write_file_atomic(deep, "{\"format\": \"satinflow-design\", \"version\": 1, \"shapes\": " +
+    write_file_atomic(deep, "{\"format\": \"satinflow-design\", \"version\": 2, \"shapes\": " +
                                 std::string(200000, '[') + std::string(200000, ']') + "}");
     EXPECT_EQ(file_error_of(deep), "design file: units missing");
     // A skeleton data file is named as the wrong format.

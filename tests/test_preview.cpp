@@ -273,3 +273,15 @@ TEST(Preview, RefusesHugePicturesAndBadOptions) {
     plan.height_mm = -1;
     EXPECT_THROW(preview_png(plan, o), InputError);
 }
+
+TEST(Preview, PaleThreadsOnDarkFabric) {
+    StitchPlan plan = two_colours();
+    const Picture p = decode(preview_png(plan));
+    EXPECT_EQ(p.at(0, 0), white);
+    plan.threads[1] = {255, 255, 255, "white"};
+    const Picture q = decode(preview_png(plan, {}));
+    const Rgba fabric = q.at(0, 0);
+    EXPECT_LT(fabric.r, 80);
+    EXPECT_EQ(q.at_mm(15, 10, 10), fabric);
+    EXPECT_EQ(q.at_mm(15, 14.9, 10), (Rgba{255, 255, 255, 255}));  // the white thread shows
+}

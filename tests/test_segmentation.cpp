@@ -84,6 +84,7 @@ DigitizeResult digitize(const Mask& m, ContinuityRule rule = ContinuityRule::glo
     DigitizeOptions o;
     o.pipeline.threads = 1;
     o.design.continuity = rule;
+    o.colors.min_area_mm2 = 0;  // tiny test shapes are not specks here
     return digitize_image(padded_image(m), o);
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "satinflow/colors.hpp"
 #include "satinflow/geometry.hpp"
 #include "satinflow/skeleton.hpp"
 #include "satinflow/stitch.hpp"
@@ -142,6 +143,7 @@ struct Region {
 
 struct ShapeDesign {
     int index = 0;
+    int layer = 0;  // its colour layer: Design::layers[layer]
     int64_t area = 0;
     int holes = 0;
     bool skeleton_vanished = false;
@@ -187,6 +189,10 @@ struct Design {
     double px_per_mm = 10.0;  // working pixels per millimetre
     SkeletonOptions skeleton_options;
     DesignOptions options;
+    // Thread colours in sewing order; shapes are sorted by layer.
+    std::vector<ColorLayer> layers;
+    double min_area_mm2 = 0;  // specks under this were dropped
+    Specks specks;
     std::vector<ShapeDesign> shapes;
     StitchPlan stitches;  // empty until the design is sewn
     bool operator==(const Design&) const = default;

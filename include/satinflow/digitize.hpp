@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "satinflow/colors.hpp"
 #include "satinflow/design.hpp"
 #include "satinflow/pipeline.hpp"
 
@@ -17,6 +18,13 @@ struct DigitizeOptions {
         return p;
     }();
     DesignOptions design;
+    // Colour layers: the image's colours as threads (colors.hpp). With a
+    // threshold or invert (pipeline.foreground), or one_layer, the image is
+    // one layer by the foreground rule of image.hpp.
+    ColorOptions colors;
+    bool one_layer = false;
+    // The thread of a grey image (a mask carries no thread colour).
+    Thread thread{20, 60, 160, "satinflow blue"};
     // The physical size, first that is set (> 0) of: the width or the
     // height of the shapes' bounding box in mm, the input's resolution in
     // dots per inch, else px_per_mm working pixels per millimetre.

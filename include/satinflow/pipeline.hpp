@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "satinflow/colors.hpp"
 #include "satinflow/image.hpp"
 #include "satinflow/skeleton.hpp"
 
@@ -22,7 +23,9 @@ struct SkeletonResult {
     int image_width = 0, image_height = 0;      // input image
     int working_width = 0, working_height = 0;  // after scaling
     double scale = 1.0;
-    std::vector<ShapeSkeleton> shapes;  // in raster order of their first pixel
+    std::vector<ShapeSkeleton> shapes;  // by layer, then in raster order of their first pixel
+    std::vector<ColorLayer> layers;     // digitize: thread colours in sewing order
+    Specks specks;                      // digitize: what speck removal took away
     double load_ms = 0, mask_ms = 0, components_ms = 0, wall_ms = 0;
 };
 

@@ -36,10 +36,13 @@ struct StitchOptions {
     double min_stitch_mm = 0.3;   // shorter stitches are dropped, except lock stitches
     double max_stitch_mm = 12.1;  // longer stitches are split (DST's limit)
     double jump_mm = 3.0;         // shapes closer than this are joined by a running stitch
+    // The thread of a design without colour layers (a design file written
+    // by hand); digitize gives every design its layers.
     Thread thread{20, 60, 160, "satinflow blue"};
 };
 
-// The stitch plan of a design (one thread for now), in the design's frame.
+// The stitch plan of a design, layer by layer (one thread each), in the
+// design's frame.
 StitchPlan sew_design(const Design& design, const StitchOptions& options = {});
 
 }  // namespace satinflow

@@ -125,6 +125,7 @@ struct SkeletonOptions {
 
 struct ShapeSkeleton {
     int index = 0;
+    int layer = 0;       // its colour layer (digitize); 0 for a one-colour image
     Pixel origin;        // working-image position of the crop's pixel (0, 0)
     Mask mask;           // the shape alone, cropped with 2 px of background around
     size_t area = 0;     // shape pixels

@@ -165,6 +165,7 @@ json shape_json(const ShapeDesign& s) {
     }
 
     return json{{"index", s.index},
+                {"layer", s.layer},
                 {"area", s.area},
                 {"holes", s.holes},
                 {"skeleton_vanished", s.skeleton_vanished},
@@ -185,9 +186,11 @@ json shape_json(const ShapeDesign& s) {
 const char* const command_names[] = {"stitch", "jump", "trim", "color_change"};
 const char* const role_names[] = {"satin", "underlay", "fill", "running", "travel", "lock", "jump"};
 
+json thread_json(const Thread& t) { return json{{"r", t.r}, {"g", t.g}, {"b", t.b}, {"name", t.name}}; }
+
 json stitches_json(const StitchPlan& p) {
     json threads = json::array(), commands = json::array();
-    for (const Thread& t : p.threads) threads.push_back(json{{"r", t.r}, {"g", t.g}, {"b", t.b}, {"name", t.name}});
+    for (const Thread& t : p.threads) threads.push_back(thread_json(t));
     for (const Stitch& st : p.stitches)
         commands.push_back(json::array({command_names[int(st.command)], role_names[int(st.role)], number(st.at.x), number(st.at.y)}));
     return json{{"width_mm", number(p.width_mm)}, {"height_mm", number(p.height_mm)}, {"threads", std::move(threads)},
@@ -199,6 +202,9 @@ json design_to_json(const Design& d) {
     const DesignOptions& o = d.options;
     json shapes = json::array();
     for (const ShapeDesign& s : d.shapes) shapes.push_back(shape_json(s));
+    json layers = json::array();
+    for (const ColorLayer& l : d.layers)
+        layers.push_back(json{{"id", l.id}, {"thread", thread_json(l.thread)}, {"from_image", l.from_image}});
     json out{{"format", "satinflow-design"},
                 {"version", design_json_version},
                 {"units", "px"},
@@ -217,6 +223,12 @@ json design_to_json(const Design& d) {
                                         {"long_curve_px", number(o.long_curve_px)},
                                         {"long_cut_curve_px", number(o.long_cut_curve_px)},
                                         {"joint_angle_deg", number(o.joint_angle_deg)}}},
+                {"layers", std::move(layers)},
+                {"specks", json{{"min_area_mm2", number(d.min_area_mm2)},
+                                {"shapes", d.specks.shapes},
+                                {"shape_pixels", d.specks.shape_pixels},
+                                {"holes", d.specks.holes},
+                                {"hole_pixels", d.specks.hole_pixels}}},
                 {"shapes", std::move(shapes)}};
     // The stitch plan, once the design is sewn.
     if (!d.stitches.stitches.empty() || !d.stitches.threads.empty()) out["stitches"] = stitches_json(d.stitches);
@@ -448,9 +460,9 @@ void read_labels(const json& j, const Where& w, size_t regions, ShapeDesign& s) 
         s.labels.insert(s.labels.end(), size_t(run[1].get<int64_t>()), run[0].get<int32_t>());
 }
 
-ShapeDesign read_shape(const json& j, const Where& w, size_t index) {
+ShapeDesign read_shape(const json& j, const Where& w, size_t index, size_t layers) {
     expect_object(j, w,
-                  {"index", "area", "holes", "skeleton_vanished", "contours", "boundary_curves", "nodes",
+                  {"index", "layer", "area", "holes", "skeleton_vanished", "contours", "boundary_curves", "nodes",
                    "skeleton_curves", "merges", "clusters", "segment_boundaries", "direction_lines",
                    "regions", "labels"});
     Counts n{};
@@ -466,6 +478,7 @@ ShapeDesign read_shape(const json& j, const Where& w, size_t index) {
 
     ShapeDesign s;
     s.index = get_own_id(field(j, "index"), Where(w, "index"), index);
+    s.layer = get_ref(field(j, "layer"), Where(w, "layer"), layers);
     s.area = get_integer(field(j, "area"), Where(w, "area"), 0, std::numeric_limits<int64_t>::max());
     s.holes = get_int(field(j, "holes"), Where(w, "holes"), 0);
     s.skeleton_vanished = get_bool(field(j, "skeleton_vanished"), Where(w, "skeleton_vanished"));
@@ -644,6 +657,16 @@ ShapeDesign read_shape(const json& j, const Where& w, size_t index) {
     return s;
 }
 
+Thread get_thread(const json& j, const Where& w) {
+    expect_object(j, w, {"r", "g", "b", "name"});
+    Thread t;
+    t.r = uint8_t(get_int(field(j, "r"), Where(w, "r"), 0, 255));
+    t.g = uint8_t(get_int(field(j, "g"), Where(w, "g"), 0, 255));
+    t.b = uint8_t(get_int(field(j, "b"), Where(w, "b"), 0, 255));
+    t.name = get_string(field(j, "name"), Where(w, "name"));
+    return t;
+}
+
 StitchPlan read_stitches(const json& j, const Where& w) {
     expect_object(j, w, {"width_mm", "height_mm", "threads", "commands"});
     StitchPlan p;
@@ -651,16 +674,7 @@ StitchPlan read_stitches(const json& j, const Where& w) {
     p.height_mm = get_number(field(j, "height_mm"), Where(w, "height_mm"));
     const Where wt(w, "threads");
     const json& threads = array_of(field(j, "threads"), wt);
-    for (size_t k = 0; k < threads.size(); ++k) {
-        const Where we(wt, k);
-        expect_object(threads[k], we, {"r", "g", "b", "name"});
-        Thread t;
-        t.r = uint8_t(get_int(field(threads[k], "r"), Where(we, "r"), 0, 255));
-        t.g = uint8_t(get_int(field(threads[k], "g"), Where(we, "g"), 0, 255));
-        t.b = uint8_t(get_int(field(threads[k], "b"), Where(we, "b"), 0, 255));
-        t.name = get_string(field(threads[k], "name"), Where(we, "name"));
-        p.threads.push_back(std::move(t));
-    }
+    for (size_t k = 0; k < threads.size(); ++k) p.threads.push_back(get_thread(threads[k], Where(wt, k)));
     const Where wc(w, "commands");
     const json& commands = array_of(field(j, "commands"), wc);
     if (commands.size() > design_max_stitches) fail(wc, "more than " + std::to_string(design_max_stitches) + " commands");
@@ -698,7 +712,7 @@ Design read_design(const json& j) {
     // "stitches" is optional: a design that is not sewn has none.
     expect_object(j, root,
                   {"format", "version", "units", "px_per_mm", "scale", "source", "image", "working",
-                   "skeleton_options", "design_options", "shapes"},
+                   "skeleton_options", "design_options", "layers", "specks", "shapes"},
                   {"stitches"});
     if (field(j, "units") != "px") fail(Where(root, "units"), "must be \"px\"");
 
@@ -740,6 +754,27 @@ Design read_design(const json& j) {
         get_number(field(dop, "long_cut_curve_px"), Where(wdo, "long_cut_curve_px"));
     d.options.joint_angle_deg = get_number(field(dop, "joint_angle_deg"), Where(wdo, "joint_angle_deg"));
 
+    const Where wl(root, "layers");
+    const json& layers = array_of(field(j, "layers"), wl);
+    for (size_t k = 0; k < layers.size(); ++k) {
+        const Where we(wl, k);
+        expect_object(layers[k], we, {"id", "thread", "from_image"});
+        ColorLayer l;
+        l.id = get_own_id(field(layers[k], "id"), Where(we, "id"), k);
+        l.thread = get_thread(field(layers[k], "thread"), Where(we, "thread"));
+        l.from_image = get_bool(field(layers[k], "from_image"), Where(we, "from_image"));
+        d.layers.push_back(std::move(l));
+    }
+    const Where wsp(root, "specks");
+    const json& sp = field(j, "specks");
+    expect_object(sp, wsp, {"min_area_mm2", "shapes", "shape_pixels", "holes", "hole_pixels"});
+    d.min_area_mm2 = get_number(field(sp, "min_area_mm2"), Where(wsp, "min_area_mm2"));
+    if (d.min_area_mm2 < 0) fail(Where(wsp, "min_area_mm2"), "must not be negative");
+    d.specks.shapes = get_int(field(sp, "shapes"), Where(wsp, "shapes"), 0);
+    d.specks.shape_pixels = get_integer(field(sp, "shape_pixels"), Where(wsp, "shape_pixels"), 0, std::numeric_limits<int64_t>::max());
+    d.specks.holes = get_int(field(sp, "holes"), Where(wsp, "holes"), 0);
+    d.specks.hole_pixels = get_integer(field(sp, "hole_pixels"), Where(wsp, "hole_pixels"), 0, std::numeric_limits<int64_t>::max());
+
     const Where wsh(root, "shapes");
     const json& shapes = array_of(field(j, "shapes"), wsh);
     // Each label image is limited; so are all together, before any is
@@ -761,7 +796,9 @@ Design read_design(const json& j) {
     }
     d.shapes.reserve(shapes.size());
     for (size_t k = 0; k < shapes.size(); ++k)
-        d.shapes.push_back(read_shape(shapes[k], Where(wsh, k), k));
+        d.shapes.push_back(read_shape(shapes[k], Where(wsh, k), k, d.layers.size()));
+    for (size_t k = 1; k < d.shapes.size(); ++k)
+        if (d.shapes[k].layer < d.shapes[k - 1].layer) fail(Where(Where(wsh, k), "layer"), "must not be below the shape before it");
     if (j.contains("stitches")) d.stitches = read_stitches(field(j, "stitches"), Where(root, "stitches"));
     return d;
 }

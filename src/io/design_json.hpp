@@ -15,7 +15,7 @@
 namespace satinflow {
 
 // Version of the design file format ("version" field).
-inline constexpr int design_json_version = 1;
+inline constexpr int design_json_version = 2;
 
 // Largest label image a file may declare (width * height), and largest sum
 // over all its shapes (crops of nested shapes overlap), checked before

@@ -66,7 +66,6 @@ void satin_path(SvgWriter& w, const Column& c, double ppm) {
 std::string inkstitch_svg(const Design& d, const StitchOptions& o) {
     const double ppm = d.px_per_mm;
     const double wmm = d.working_width / ppm, hmm = d.working_height / ppm;
-    const std::string colour = hex_colour(o.thread);
     SvgWriter w;
     w << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" "
@@ -74,7 +73,11 @@ std::string inkstitch_svg(const Design& d, const StitchOptions& o) {
       << wmm << "mm\" height=\"" << hmm << "mm\" viewBox=\"0 0 " << wmm << " " << hmm << "\">\n"
       << "<metadata><inkstitch:inkstitch_svg_version>4</inkstitch:inkstitch_svg_version></metadata>\n"
       << "<title>" << xml_text(d.source) << " (" << ppm << " px/mm)</title>\n";
+    // Ink/Stitch sews in document order and changes thread where the colour
+    // changes: shapes come layer by layer.
     for (const auto& s : d.shapes) {
+        const bool layered = s.layer >= 0 && s.layer < int(d.layers.size());
+        const std::string colour = hex_colour(layered ? d.layers[s.layer].thread : o.thread);
         w << "<g inkscape:groupmode=\"layer\" inkscape:label=\"shape " << s.index << "\" id=\"shape-" << s.index << "\">\n";
         for (const auto& r : s.regions) {
             const std::optional<Column> col = build_column(s, r);

@@ -1,34 +1,100 @@
-// The design pipeline over a whole image: the skeletons of all shapes, then
-// every shape's design, in parallel (results in shape order).
+// The design pipeline over a whole image: colour layers at the working
+// resolution, specks dropped, every layer's shapes in sewing order, their
+// skeletons, then every shape's design, in parallel (results in shape order).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include "color/specks.hpp"
+#include "io/svg_writer.hpp"
+#include "pipeline/working_layers.hpp"
 #include "raster/image_io.hpp"
 #include "satinflow/digitize.hpp"
+#include "satinflow/error.hpp"
 #include "util/parallel.hpp"
 
 namespace satinflow {
 namespace {
 
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Working pixels per millimetre from the options; the bounding box of the
 // shapes' pixels sets the size for width_mm and height_mm.
-double pixels_per_mm(const SkeletonResult& skel, const DigitizeOptions& o) {
+double pixels_per_mm(const LabelImage& li, double scale, const DigitizeOptions& o) {
     if (o.width_mm > 0 || o.height_mm > 0) {
         int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);
-        for (const auto& s : skel.shapes)
-            for (int y = 0; y < s.mask.height; ++y)
-                for (int x = 0; x < s.mask.width; ++x)
-                    if (s.mask.at(x, y)) {
-                        x0 = std::min(x0, x + s.origin.x), x1 = std::max(x1, x + s.origin.x);
-                        y0 = std::min(y0, y + s.origin.y), y1 = std::max(y1, y + s.origin.y);
-                    }
+        for (int y = 0; y < li.height; ++y)
+            for (int x = 0; x < li.width; ++x)
+                if (li.at(x, y) >= 0) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
         if (x1 >= x0) return o.width_mm > 0 ? (x1 - x0 + 1) / o.width_mm : (y1 - y0 + 1) / o.height_mm;
     }
-    if (o.dpi > 0) return o.dpi / 25.4 * skel.scale;
+    if (o.dpi > 0) return o.dpi / 25.4 * scale;
     return o.px_per_mm;
 }
 
-DigitizeResult design_all(SkeletonResult skel, const DigitizeOptions& o) {
+struct Layered {
+    SkeletonResult skeleton;
+    double px_per_mm = 0;
+};
+
+Layered skeletonize_layers(const Image& image, const DigitizeOptions& o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const PipelineOptions& po = o.pipeline;
+    Layered out;
+    SkeletonResult& r = out.skeleton;
+    r.image_width = image.width;
+    r.image_height = image.height;
+    r.scale = po.scale;
+    if (!(po.scale > 0) || po.scale > 64) throw InputError("--scale must be in (0, 64]");
+    const double working_pixels = double(image.width) * po.scale * double(image.height) * po.scale;
+    if (working_pixels > double(po.load.max_pixels))
+        throw InputError("working image of " + std::to_string(uint64_t(working_pixels)) + " pixels is over the limit of " +
+                         std::to_string(po.load.max_pixels) + " (--max-pixels)");
+
+    auto t = std::chrono::steady_clock::now();
+    WorkingLayers w = working_layers(image, o);
+    r.working_width = w.labels.width;
+    r.working_height = w.labels.height;
+    out.px_per_mm = pixels_per_mm(w.labels, po.scale, o);
+    const double min_px = o.colors.min_area_mm2 * out.px_per_mm * out.px_per_mm;
+    if (std::isfinite(min_px) && min_px > 1) {
+        const SpeckReport s = drop_specks(w.labels, int64_t(std::ceil(min_px)));
+        r.specks = {s.specks, s.speck_pixels, s.pinholes, s.pinhole_pixels};
+    }
+    r.mask_ms = ms_since(t);
+
+    t = std::chrono::steady_clock::now();
+    std::vector<LayeredCrop> crops = layer_shapes(w.labels, int(w.layers.size()));
+    w.labels = {};
+    if (crops.empty())
+        throw InputError("no shape left: all " + std::to_string(r.specks.shapes) + " shapes are specks under " +
+                         svg_number(o.colors.min_area_mm2) + " mm2 (--min-area)");
+    // Layers in sewing order, empty ones (all specks) left out.
+    std::vector<int> id(w.layers.size(), -1);
+    for (int l : layer_order(crops, int(w.layers.size()))) {
+        const bool used = std::any_of(crops.begin(), crops.end(), [&](const LayeredCrop& c) { return c.layer == l; });
+        if (!used) continue;
+        id[l] = int(r.layers.size());
+        r.layers.push_back(w.layers[l]);
+        r.layers.back().id = id[l];
+    }
+    for (auto& c : crops) c.layer = id[c.layer];
+    std::stable_sort(crops.begin(), crops.end(), [](const LayeredCrop& a, const LayeredCrop& b) { return a.layer < b.layer; });
+    r.components_ms = ms_since(t);
+
+    r.shapes.resize(crops.size());
+    parallel_for(crops.size(), po.threads, [&](size_t i) {
+        r.shapes[i] = skeletonize_shape(std::move(crops[i].crop.mask), crops[i].crop.origin, po.skeleton, int(i));
+        r.shapes[i].layer = crops[i].layer;
+    });
+    r.wall_ms = ms_since(t0);
+    return out;
+}
+
+DigitizeResult design_all(Layered layered, const DigitizeOptions& o) {
+    SkeletonResult& skel = layered.skeleton;
     DigitizeResult r;
     Design& d = r.design;
     d.source = skel.source;
@@ -37,18 +103,22 @@ DigitizeResult design_all(SkeletonResult skel, const DigitizeOptions& o) {
     d.working_width = skel.working_width;
     d.working_height = skel.working_height;
     d.scale = skel.scale;
-    d.px_per_mm = pixels_per_mm(skel, o);
+    d.px_per_mm = layered.px_per_mm;
     d.skeleton_options = o.pipeline.skeleton;
     d.options = o.design;
+    d.layers = skel.layers;
+    d.min_area_mm2 = o.colors.min_area_mm2;
+    d.specks = skel.specks;
     d.shapes.resize(skel.shapes.size());
     const auto start = std::chrono::steady_clock::now();
     std::vector<double> ms(skel.shapes.size(), 0.0);
     parallel_for(skel.shapes.size(), o.pipeline.threads, [&](size_t i) {
         const auto t0 = std::chrono::steady_clock::now();
         d.shapes[i] = design_shape(skel.shapes[i], o.design, skel.scale);
-        ms[i] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        d.shapes[i].layer = skel.shapes[i].layer;
+        ms[i] = ms_since(t0);
     });
-    r.design_wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    r.design_wall_ms = ms_since(start);
     for (double v : ms) r.design_ms += v;
     for (const auto& s : skel.shapes) r.skeleton_ms += s.times.total_ms();
     r.skeleton = std::move(skel);
@@ -58,11 +128,18 @@ DigitizeResult design_all(SkeletonResult skel, const DigitizeOptions& o) {
 }  // namespace
 
 DigitizeResult digitize_image(const Image& image, const DigitizeOptions& o) {
-    return design_all(skeletonize_image(image, o.pipeline), o);
+    return design_all(skeletonize_layers(image, o), o);
 }
 
 DigitizeResult digitize_file(const std::string& path, const DigitizeOptions& o) {
-    return design_all(skeletonize_file(path, o.pipeline), o);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Image image = load_image(path, o.pipeline.load);
+    const double load_ms = ms_since(t0);
+    Layered layered = skeletonize_layers(image, o);
+    layered.skeleton.source = path;
+    layered.skeleton.load_ms = load_ms;
+    layered.skeleton.wall_ms += load_ms;
+    return design_all(std::move(layered), o);
 }
 
 }  // namespace satinflow

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "color/lab.hpp"
 #include "io/atomic_file.hpp"
 #include "preview/clip_segment.hpp"
 #include "preview/stitch_segments.hpp"
@@ -40,6 +41,14 @@ Rgb thread_colour(const StitchPlan& plan, std::size_t block) {
     if (plan.threads.empty()) return no_thread;
     const Thread& t = plan.threads[std::min(block, plan.threads.size() - 1)];
     return {t.r / 255.0, t.g / 255.0, t.b / 255.0};
+}
+
+// White fabric, unless a thread would hardly show on it (a white or a very
+// pale thread): then a dark grey one.
+Rgb fabric_colour(const StitchPlan& plan) {
+    for (const Thread& t : plan.threads)
+        if (to_lab(Rgb8{t.r, t.g, t.b}).l > 90) return {0.23, 0.23, 0.25};
+    return {1, 1, 1};
 }
 
 Rgb darker(Rgb c) { return {c.r * rim_darken, c.g * rim_darken, c.b * rim_darken}; }
@@ -106,7 +115,8 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
     cairo_t* cr = context.get();
     check(cairo_status(cr));
 
-    cairo_set_source_rgb(cr, 1, 1, 1);
+    const Rgb fabric = fabric_colour(plan);
+    cairo_set_source_rgb(cr, fabric.r, fabric.g, fabric.b);
     cairo_paint(cr);
 
     // Millimetres to Cairo's pixel space, whose pixel centres are at + 0.5.

@@ -2,7 +2,9 @@
 // starting near where the last ended (satin column, fill when too wide or
 // not a column, running stitch when too thin); shapes ordered so that each
 // starts near the last one's end, joined by a running stitch when closer
-// than jump_mm, else tied off, trimmed, jumped to and tied in. Lengths are
+// than jump_mm, else tied off, trimmed, jumped to and tied in. Colour layers
+// are sewn one after the other, each ending with a tie-off, a trim and a
+// colour change. Lengths are
 // then made legal: long stitches split, stitches under min_stitch_mm
 // dropped (lock stitches excepted).
 #include <algorithm>
@@ -255,7 +257,6 @@ std::vector<Stitch> legal_lengths(const std::vector<Stitch>& in, const StitchOpt
 
 StitchPlan sew_design(const Design& d, const StitchOptions& o) {
     StitchPlan plan;
-    plan.threads = {o.thread};
     const double ppm = d.px_per_mm;
     plan.width_mm = d.working_width / ppm;
     plan.height_mm = d.working_height / ppm;
@@ -266,45 +267,61 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
         shapes[k].shape = &d.shapes[k];
         for (const auto& r : d.shapes[k].regions) shapes[k].regions.push_back(plan_region(d.shapes[k], r, o, ppm));
     }
+    // A design without layers (written by hand or by an older version) is
+    // one layer in the default thread.
+    const int layers = std::max<int>(1, int(d.layers.size()));
+    auto layer_of = [&](size_t k) { return d.layers.empty() ? 0 : d.shapes[k].layer; };
     std::vector<char> done(d.shapes.size(), 0);
     Vec2 at{0, 0};  // pixels
     bool started = false;
-    for (size_t count = 0; count < d.shapes.size(); ++count) {
-        // The unsewn shape whose stitching starts nearest.
-        int best = -1;
-        double best_d = 1e300;
-        for (size_t k = 0; k < d.shapes.size(); ++k) {
-            if (done[k]) continue;
-            const double dist = shapes[k].nearest_start(at);
-            if (dist < best_d) {
-                best_d = dist;
-                best = int(k);
+    for (int layer = 0; layer < layers; ++layer) {
+        bool layer_started = false;
+        for (size_t count = 0; count < d.shapes.size(); ++count) {
+            // The unsewn shape of this layer whose stitching starts nearest.
+            int best = -1;
+            double best_d = 1e300;
+            for (size_t k = 0; k < d.shapes.size(); ++k) {
+                if (done[k] || layer_of(k) != layer) continue;
+                const double dist = shapes[k].nearest_start(at);
+                if (dist < best_d) {
+                    best_d = dist;
+                    best = int(k);
+                }
             }
+            if (best < 0) break;
+            done[best] = 1;
+            const NeedlePath best_path = sew_shape(shapes[best], at, o, ppm);
+            if (best_path.points.empty()) continue;
+            if (!layer_started) {
+                // A new thread: the last one tied off and trimmed, then the change.
+                if (started) {
+                    tie_off(plan, lock_len);
+                    plan.stitches.push_back({plan.stitches.back().at, StitchCommand::color_change, StitchRole::jump});
+                }
+                plan.threads.push_back(d.layers.empty() ? o.thread : d.layers[layer].thread);
+            }
+            const auto& pts = best_path.points;
+            const Vec2 first = pts.front() / ppm;
+            if (layer_started && best_d / ppm < o.jump_mm) {
+                // Close enough: sewn straight through.
+                plan.stitches.push_back({first, StitchCommand::stitch, StitchRole::travel});
+            } else {
+                if (layer_started) tie_off(plan, lock_len);
+                plan.stitches.push_back({first, StitchCommand::jump, StitchRole::jump});
+                std::vector<Vec2> mm;
+                for (size_t k = 0; k < std::min<size_t>(pts.size(), 64); ++k) mm.push_back(pts[k] / ppm);
+                lock(plan, first, towards(mm, 1, 1, first, lock_len));
+            }
+            for (size_t k = 1; k < pts.size(); ++k) {
+                const bool jump = best_path.roles[k] == StitchRole::jump;
+                plan.stitches.push_back({pts[k] / ppm, jump ? StitchCommand::jump : StitchCommand::stitch, best_path.roles[k]});
+            }
+            at = pts.back();
+            started = layer_started = true;
         }
-        if (best < 0) break;
-        done[best] = 1;
-        const NeedlePath best_path = sew_shape(shapes[best], at, o, ppm);
-        if (best_path.points.empty()) continue;
-        const auto& pts = best_path.points;
-        const Vec2 first = pts.front() / ppm;
-        if (started && best_d / ppm < o.jump_mm) {
-            // Close enough: sewn straight through.
-            plan.stitches.push_back({first, StitchCommand::stitch, StitchRole::travel});
-        } else {
-            if (started) tie_off(plan, lock_len);
-            plan.stitches.push_back({first, StitchCommand::jump, StitchRole::jump});
-            std::vector<Vec2> mm;
-            for (size_t k = 0; k < std::min<size_t>(pts.size(), 64); ++k) mm.push_back(pts[k] / ppm);
-            lock(plan, first, towards(mm, 1, 1, first, lock_len));
-        }
-        for (size_t k = 1; k < pts.size(); ++k) {
-            const bool jump = best_path.roles[k] == StitchRole::jump;
-            plan.stitches.push_back({pts[k] / ppm, jump ? StitchCommand::jump : StitchCommand::stitch, best_path.roles[k]});
-        }
-        at = pts.back();
-        started = true;
     }
     if (started) tie_off(plan, lock_len);
+    if (plan.threads.empty()) plan.threads = {d.layers.empty() ? o.thread : d.layers.front().thread};
     plan.stitches = legal_lengths(plan.stitches, o);
     return plan;
 }

@@ -6,6 +6,8 @@
 // (index 0 is a placeholder in both formats).
 #include "io/machine/palettes.hpp"
 
+#include "color/lab.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -165,44 +167,18 @@ constexpr std::array<uint32_t, 64> pec_palette = {
     0xffc8c8,  // 64 applique
 };
 
-struct Lab {
-    double l, a, b;
-};
-
-// sRGB (D65) to CIE L*a*b*.
-Lab to_lab(uint32_t r8, uint32_t g8, uint32_t b8) {
-    auto linear = [](uint32_t c8) {
-        const double c = c8 / 255.0;
-        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-    };
-    const double r = linear(r8), g = linear(g8), b = linear(b8);
-    const double x = (0.4124564 * r + 0.3575761 * g + 0.1804375 * b) / 0.95047;
-    const double y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
-    const double z = (0.0193339 * r + 0.1191920 * g + 0.9503041 * b) / 1.08883;
-    auto f = [](double t) {
-        constexpr double d = 6.0 / 29.0;
-        return t > d * d * d ? std::cbrt(t) : t / (3 * d * d) + 4.0 / 29.0;
-    };
-    const double fx = f(x), fy = f(y), fz = f(z);
-    return {116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
-}
-
-Lab to_lab(uint32_t rgb) { return to_lab(rgb >> 16, (rgb >> 8) & 0xff, rgb & 0xff); }
-
-double distance2(const Lab& p, const Lab& q) {
-    return (p.l - q.l) * (p.l - q.l) + (p.a - q.a) * (p.a - q.a) + (p.b - q.b) * (p.b - q.b);
-}
+Lab lab_of(uint32_t rgb) { return to_lab(Rgb8{uint8_t(rgb >> 16), uint8_t(rgb >> 8), uint8_t(rgb)}); }
 
 // 1-based index of the nearest entry other than `excluded`; the first of
 // equals, so the choice is deterministic.
 template <size_t N>
 int nearest(const std::array<uint32_t, N>& palette, const Thread& t, int excluded = 0) {
-    const Lab want = to_lab(t.r, t.g, t.b);
+    const Lab want = to_lab(Rgb8{t.r, t.g, t.b});
     int best = 0;
     double best_d = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < N; ++i) {
         if (int(i) + 1 == excluded) continue;
-        const double d = distance2(want, to_lab(palette[i]));
+        const double d = delta_e2(want, lab_of(palette[i]));
         if (d < best_d) {
             best_d = d;
             best = int(i) + 1;
