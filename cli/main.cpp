@@ -104,6 +104,10 @@ void print_design_summary(const DigitizeResult& r, const QualityReport& q) {
                 r.skeleton_ms, r.design_ms, r.skeleton.wall_ms + r.design_wall_ms);
 }
 
+// Lettering's working resolution unless --px-per-mm: strokes of 20 mm text
+// are still 3 pixels and more (and min_em_px keeps small text finer).
+constexpr double text_px_per_mm = 8.0;
+
 // "#RRGGBB" (or without the #) as a thread.
 Thread parse_thread(const std::string& text) {
     const std::string hex = !text.empty() && text[0] == '#' ? text.substr(1) : text;
@@ -317,13 +321,18 @@ int main(int argc, char** argv) {
                 outs.formats.push_back(f);
             }
             if (dg->parsed()) return write_design(digitize_file(input, dg_opt), fs::path(input).stem().string(), st_opt, outs, out_dir, json, {});
-            // Lettering: 10 mm tall unless a size is given.
+            // Lettering: 10 mm tall unless a size is given, rendered at the
+            // working resolution (text_px_per_mm unless --px-per-mm).
+            if (dg_opt.width_mm <= 0 && dg_opt.height_mm <= 0 && dg_opt.dpi <= 0) dg_opt.height_mm = 10;
+            const double ppm = tx->get_option("--px-per-mm")->count() ? dg_opt.px_per_mm : text_px_per_mm;
+            if (dg_opt.height_mm > 0) tx_opt.height_px = dg_opt.height_mm * ppm;
+            else if (dg_opt.width_mm > 0) tx_opt.width_px = dg_opt.width_mm * ppm;
             const RenderedText rendered = render_text(text, tx_opt);
             for (char32_t c : rendered.missing)
                 std::fprintf(stderr, "satinflow: warning: %s has no glyph for U+%04X; it is left out\n",
                              fs::path(rendered.font_file).filename().string().c_str(), unsigned(c));
-            if (dg_opt.width_mm <= 0 && dg_opt.height_mm <= 0 && dg_opt.dpi <= 0) dg_opt.height_mm = 10;
             dg_opt.one_layer = true;
+            st_opt.order = ShapeOrder::reading;
             DigitizeResult r = digitize_image(rendered.image, dg_opt);
             r.design.source = "text in " + fs::path(rendered.font_file).filename().string();
             CheckOptions lettering;

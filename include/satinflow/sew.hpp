@@ -19,6 +19,11 @@ enum class UnderlayChoice {
 
 enum class WideRegion { split_satin, tatami_fill };
 
+// The order of a layer's shapes: each next the one that starts nearest to
+// where the last ended, or reading order (lines top to bottom, each left to
+// right: lettering).
+enum class ShapeOrder { nearest, reading };
+
 struct StitchOptions {
     double zigzag_spacing_mm = 0.4;         // satin needle points along the longer side
     double pull_compensation_mm = 0.2;      // each satin stitch widened by this in all
@@ -36,6 +41,7 @@ struct StitchOptions {
     double min_stitch_mm = 0.3;   // shorter stitches are dropped, except lock stitches
     double max_stitch_mm = 12.1;  // longer stitches are split (DST's limit)
     double jump_mm = 3.0;         // shapes closer than this are joined by a running stitch
+    ShapeOrder order = ShapeOrder::nearest;
     // The thread of a design without colour layers (a design file written
     // by hand); digitize gives every design its layers.
     Thread thread{20, 60, 160, "satinflow blue"};

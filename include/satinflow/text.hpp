@@ -12,7 +12,13 @@ namespace satinflow {
 
 struct TextOptions {
     std::string font = "Liberation Serif";  // a font file, or a family name for fontconfig
-    int em_px = 240;                         // rendering size: pixels per em
+    int em_px = 240;                         // rendering size: pixels per em ...
+    // ... unless one of these is set (> 0): the size that makes the ink of
+    // the whole text this many pixels tall, or else wide; never under
+    // min_em_px pixels per em, so that small text keeps its thin strokes.
+    double height_px = 0;
+    double width_px = 0;
+    int min_em_px = 96;
     double line_spacing = 1.25;              // baseline to baseline, in ems
     size_t max_chars = 10000;
 };
@@ -20,6 +26,7 @@ struct TextOptions {
 struct RenderedText {
     Image image;                 // grey: glyphs white on black, with a margin
     std::string font_file;       // the font used
+    int em_px = 0;               // the size it was rendered at
     std::vector<char32_t> missing;  // characters the font has no glyph for
 };
 

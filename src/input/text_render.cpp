@@ -11,7 +11,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <mutex>
 
 #include "satinflow/error.hpp"
 #include "satinflow/text.hpp"
@@ -21,7 +23,7 @@ namespace {
 
 // A family name to a font file through fontconfig; empty when none matches
 // the family itself (fontconfig would otherwise substitute any font).
-std::string font_file_for(const std::string& family) {
+std::string lookup_font_file(const std::string& family) {
     // A configuration of our own, destroyed after the lookup: nothing of
     // fontconfig's stays behind.
     FcConfig* config = FcInitLoadConfigAndFonts();
@@ -49,6 +51,17 @@ std::string font_file_for(const std::string& family) {
     if (match) FcPatternDestroy(match);
     FcPatternDestroy(pat);
     return file;
+}
+
+// The same, remembered for the life of the process: loading fontconfig's
+// configuration costs more than rendering a word.
+std::string font_file_for(const std::string& family) {
+    static std::mutex mutex;
+    static std::map<std::string, std::string> known;
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = known.find(family);
+    if (it == known.end()) it = known.emplace(family, lookup_font_file(family)).first;
+    return it->second;
 }
 
 // UTF-8 to code points; throws on malformed input.
@@ -99,46 +112,82 @@ RenderedText render_text(const std::string& utf8, const TextOptions& o) {
     if (FT_New_Face(ft.lib, out.font_file.c_str(), 0, &face) || !face)
         throw InputError("text: cannot read the font " + out.font_file);
     std::unique_ptr<FT_FaceRec_, decltype(&FT_Done_Face)> face_guard(face, FT_Done_Face);
-    if (FT_Set_Pixel_Sizes(face, 0, FT_UInt(o.em_px))) throw InputError("text: the font " + out.font_file + " has no scalable size");
-    hb_font_t* font = hb_ft_font_create_referenced(face);
-    std::unique_ptr<hb_font_t, decltype(&hb_font_destroy)> font_guard(font, hb_font_destroy);
+    hb_font_t* font = nullptr;
+    std::unique_ptr<hb_font_t, decltype(&hb_font_destroy)> font_guard(nullptr, hb_font_destroy);
+    auto set_size = [&](int em) {
+        if (FT_Set_Pixel_Sizes(face, 0, FT_UInt(em))) throw InputError("text: the font " + out.font_file + " has no scalable size");
+        if (!font) {
+            font = hb_ft_font_create_referenced(face);
+            font_guard.reset(font);
+        } else {
+            hb_ft_font_changed(font);
+        }
+    };
 
-    // Shape every line; glyphs with their pen positions (pixels, y down,
+    // Every line shaped; glyphs with their pen positions (pixels, y down,
     // baseline of line k at k * spacing).
     struct Placed {
         unsigned glyph;
         double x, y;
     };
-    std::vector<Placed> placed;
     std::vector<std::vector<char32_t>> lines(1);
     for (char32_t c : text) {
         if (c == '\n') lines.emplace_back();
         else if (c != '\r') lines.back().push_back(c);
     }
-    const double spacing = o.line_spacing * o.em_px;
-    for (size_t li = 0; li < lines.size(); ++li) {
-        const auto& line = lines[li];
-        if (line.empty()) continue;
-        hb_buffer_t* buf = hb_buffer_create();
-        std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buf_guard(buf, hb_buffer_destroy);
-        hb_buffer_add_utf32(buf, reinterpret_cast<const uint32_t*>(line.data()), int(line.size()), 0, int(line.size()));
-        hb_buffer_guess_segment_properties(buf);
-        hb_shape(font, buf, nullptr, 0);
-        unsigned n = 0;
-        const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
-        const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
-        double x = 0;
-        for (unsigned k = 0; k < n; ++k) {
-            if (info[k].codepoint == 0) {
-                const char32_t c = line[info[k].cluster];
-                if (c != ' ' && c != '\t' && std::find(out.missing.begin(), out.missing.end(), c) == out.missing.end())
-                    out.missing.push_back(c);
-            } else {
-                placed.push_back({info[k].codepoint, x + pos[k].x_offset / 64.0, li * spacing - pos[k].y_offset / 64.0});
+    auto shape = [&](int em, bool note_missing) {
+        std::vector<Placed> placed;
+        const double spacing = o.line_spacing * em;
+        for (size_t li = 0; li < lines.size(); ++li) {
+            const auto& line = lines[li];
+            if (line.empty()) continue;
+            hb_buffer_t* buf = hb_buffer_create();
+            std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buf_guard(buf, hb_buffer_destroy);
+            hb_buffer_add_utf32(buf, reinterpret_cast<const uint32_t*>(line.data()), int(line.size()), 0, int(line.size()));
+            hb_buffer_guess_segment_properties(buf);
+            hb_shape(font, buf, nullptr, 0);
+            unsigned n = 0;
+            const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
+            const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
+            double x = 0;
+            for (unsigned k = 0; k < n; ++k) {
+                if (info[k].codepoint == 0) {
+                    const char32_t c = line[info[k].cluster];
+                    if (note_missing && c != ' ' && c != '\t' &&
+                        std::find(out.missing.begin(), out.missing.end(), c) == out.missing.end())
+                        out.missing.push_back(c);
+                } else {
+                    placed.push_back({info[k].codepoint, x + pos[k].x_offset / 64.0, li * spacing - pos[k].y_offset / 64.0});
+                }
+                x += pos[k].x_advance / 64.0;
             }
-            x += pos[k].x_advance / 64.0;
+        }
+        return placed;
+    };
+
+    int em = o.em_px;
+    set_size(em);
+    std::vector<Placed> placed = shape(em, true);
+    if (o.height_px > 0 || o.width_px > 0) {
+        // The ink's extent at this size, from the glyphs' outline boxes.
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        for (const Placed& p : placed) {
+            hb_glyph_extents_t e;
+            if (!hb_font_get_glyph_extents(font, p.glyph, &e) || e.width == 0 || e.height == 0) continue;
+            x0 = std::min(x0, p.x + e.x_bearing / 64.0), x1 = std::max(x1, p.x + (e.x_bearing + e.width) / 64.0);
+            y0 = std::min(y0, p.y - e.y_bearing / 64.0), y1 = std::max(y1, p.y - (e.y_bearing + e.height) / 64.0);
+        }
+        if (x1 > x0 && y1 > y0) {
+            const double want = o.height_px > 0 ? o.height_px / (y1 - y0) : o.width_px / (x1 - x0);
+            const int sized = int(std::clamp(std::round(em * want), double(std::max(1, o.min_em_px)), 4000.0));
+            if (sized != em) {
+                em = sized;
+                set_size(em);
+                placed = shape(em, false);
+            }
         }
     }
+    out.em_px = em;
 
     // Render, first to find the extent, then onto the canvas.
     struct Bitmap {

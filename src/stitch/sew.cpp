@@ -253,6 +253,33 @@ std::vector<Stitch> legal_lengths(const std::vector<Stitch>& in, const StitchOpt
     return out;
 }
 
+// Reading order of shapes: lines are runs of shapes whose vertical middles
+// fall within the line's extent so far (taken top down), each line left to
+// right by the shapes' horizontal middles.
+std::vector<int> reading_order(const Design& d) {
+    struct Box {
+        int shape;
+        double x, y, y0, y1;
+    };
+    std::vector<Box> boxes;
+    for (size_t k = 0; k < d.shapes.size(); ++k) {
+        const ShapeDesign& s = d.shapes[k];
+        boxes.push_back({int(k), s.origin.x + s.width / 2.0, s.origin.y + s.height / 2.0, double(s.origin.y),
+                         double(s.origin.y + s.height)});
+    }
+    std::stable_sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.y < b.y; });
+    std::vector<int> order;
+    for (size_t i = 0; i < boxes.size();) {
+        size_t j = i + 1;
+        double y1 = boxes[i].y1;
+        while (j < boxes.size() && boxes[j].y <= y1) y1 = std::max(y1, boxes[j++].y1);
+        std::stable_sort(boxes.begin() + i, boxes.begin() + j, [](const Box& a, const Box& b) { return a.x < b.x; });
+        for (size_t k = i; k < j; ++k) order.push_back(boxes[k].shape);
+        i = j;
+    }
+    return order;
+}
+
 }  // namespace
 
 StitchPlan sew_design(const Design& d, const StitchOptions& o) {
@@ -272,6 +299,7 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
     const int layers = std::max<int>(1, int(d.layers.size()));
     auto layer_of = [&](size_t k) { return d.layers.empty() ? 0 : d.shapes[k].layer; };
     std::vector<char> done(d.shapes.size(), 0);
+    const std::vector<int> reading = o.order == ShapeOrder::reading ? reading_order(d) : std::vector<int>{};
     Vec2 at{0, 0};  // pixels
     bool started = false;
     for (int layer = 0; layer < layers; ++layer) {
@@ -288,6 +316,13 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
                     best = int(k);
                 }
             }
+            if (!reading.empty())
+                for (int k : reading)
+                    if (!done[k] && layer_of(k) == layer) {
+                        best = k;
+                        best_d = shapes[k].nearest_start(at);
+                        break;
+                    }
             if (best < 0) break;
             done[best] = 1;
             const NeedlePath best_path = sew_shape(shapes[best], at, o, ppm);
