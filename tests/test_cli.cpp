@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -346,5 +347,49 @@ TEST(Cli, TextInAFont) {
         EXPECT_EQ(r.code, 2) << bad;
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
     }
+    fs::remove_all(dir);
+}
+
+TEST(Cli, ColourLogoLayers) {
+    fs::path dir = temp_dir("logo");
+    // Red, green and blue bars on white, as P6.
+    const int w = 90, h = 60;
+    std::string px(size_t(w) * h * 3, '\xff');
+    auto bar = [&](int x0, int x1, unsigned char r, unsigned char g, unsigned char b) {
+        for (int y = 10; y < 50; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const size_t i = (size_t(y) * w + x) * 3;
+                px[i] = char(r), px[i + 1] = char(g), px[i + 2] = char(b);
+            }
+    };
+    bar(5, 25, 200, 20, 30);
+    bar(35, 55, 20, 150, 40);
+    bar(65, 85, 30, 40, 190);
+    write_bytes(dir / "logo.ppm", "P6\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n" + px);
+    CliRun r = run_cli("digitize " + (dir / "logo.ppm").string() + " -o " + (dir / "a").string() + " --json", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["color_changes"], 2);
+    const auto d = nlohmann::json::parse(slurp(dir / "a" / "logo.design.json"));
+    ASSERT_EQ(d["layers"].size(), 3u);
+    std::set<std::string> names;
+    for (const auto& l : d["layers"]) names.insert(l["thread"]["name"].get<std::string>());
+    EXPECT_EQ(names, (std::set<std::string>{"#c8141e", "#149628", "#1e28be"}));
+    // The summary names the layers.
+    r = run_cli("digitize " + (dir / "logo.ppm").string() + " -o " + (dir / "b").string(), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("layer 2: thread #"), std::string::npos) << r.out;
+    // One colour forced: one layer, no colour change.
+    r = run_cli("digitize " + (dir / "logo.ppm").string() + " -o " + (dir / "c").string() + " --json --colors 1", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["color_changes"], 0);
+    // A grey image takes --thread-color; a bad colour is refused.
+    const fs::path sample = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    r = run_cli("digitize " + sample.string() + " -o " + (dir / "d").string() + " --thread-color '#FF8000'", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto g = nlohmann::json::parse(slurp(dir / "d" / "B.design.json"));
+    EXPECT_EQ(g["layers"][0]["thread"], nlohmann::json::parse(R"({"r": 255, "g": 128, "b": 0, "name": "#ff8000"})"));
+    r = run_cli("digitize " + sample.string() + " -o " + (dir / "e").string() + " --thread-color red", dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "satinflow: --thread-color: \"red\" is not #RRGGBB\n");
     fs::remove_all(dir);
 }
