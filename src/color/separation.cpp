@@ -98,8 +98,13 @@ ColorSeparation separate_colors(const Image& image, const ColorOptions& o) {
     };
     // Flat pixels first: the nearest colour (background included).
     std::vector<int16_t> choice(n, -2);  // index into labs; -2: not yet
-    for (size_t i = 0; i < n; ++i)
-        if (flat[i]) choice[i] = nearest(raster.rgb[i]);
+    uint32_t last = 0;
+    int16_t last_choice = -2;
+    for (size_t i = 0; i < n; ++i) {
+        if (!flat[i]) continue;
+        if (last_choice == -2 || raster.rgb[i] != last) last = raster.rgb[i], last_choice = nearest(last);
+        choice[i] = last_choice;
+    }
     const int w = image.width, h = image.height;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
