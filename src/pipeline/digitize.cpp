@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "color/specks.hpp"
 #include "io/svg_writer.hpp"
@@ -11,6 +12,7 @@
 #include "raster/image_io.hpp"
 #include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
+#include "satinflow/svg.hpp"
 #include "util/parallel.hpp"
 
 namespace satinflow {
@@ -131,9 +133,58 @@ DigitizeResult digitize_image(const Image& image, const DigitizeOptions& o) {
     return design_all(skeletonize_layers(image, o), o);
 }
 
-DigitizeResult digitize_file(const std::string& path, const DigitizeOptions& o) {
+namespace {
+
+// The first bytes of a file (fewer when it is shorter; none when unreadable,
+// which load_image then reports).
+std::string file_head(const std::string& path, size_t n) {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(n, '\0');
+    in.read(head.data(), std::streamsize(n));
+    head.resize(size_t(std::max<std::streamsize>(0, in.gcount())));
+    return head;
+}
+
+std::string read_svg_file(const std::string& path, const SvgOptions& so) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open " + path);
+    std::string bytes;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        bytes.append(buf, size_t(in.gcount()));
+        if (bytes.size() > so.max_bytes)
+            throw InputError("SVG: " + path + " is over the limit of " + std::to_string(so.max_bytes) + " bytes");
+    }
+    return bytes;
+}
+
+// An SVG document rendered at the working resolution: px_per_mm pixels a
+// millimetre of the document, or, with a width or height asked for, so
+// that the drawing has that size at px_per_mm.
+Image render_document(const std::string& path, DigitizeOptions& o) {
+    SvgOptions so;
+    so.max_pixels = o.pipeline.load.max_pixels;
+    std::string bytes = read_svg_file(path, so);
+    const SvgInfo info = svg_info(bytes, so);
+    if (info.empty) throw InputError("SVG: nothing is drawn");
+    double ppm = o.px_per_mm * o.pipeline.scale;
+    if (o.width_mm > 0) ppm *= o.width_mm / info.ink_width_mm;
+    else if (o.height_mm > 0) ppm *= o.height_mm / info.ink_height_mm;
+    RenderedSvg r = render_svg(bytes, ppm, so);
+    // Rendered at the working resolution: no resampling, and the document's
+    // own millimetres give the size unless one was asked for.
+    o.pipeline.scale = 1.0;
+    o.dpi = 0;
+    if (o.width_mm <= 0 && o.height_mm <= 0) o.px_per_mm = ppm;
+    return std::move(r.image);
+}
+
+}  // namespace
+
+DigitizeResult digitize_file(const std::string& path, const DigitizeOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
-    const Image image = load_image(path, o.pipeline.load);
+    DigitizeOptions o = options;
+    const Image image = is_svg_data(file_head(path, 4096)) ? render_document(path, o) : load_image(path, o.pipeline.load);
     const double load_ms = ms_since(t0);
     Layered layered = skeletonize_layers(image, o);
     layered.skeleton.source = path;
