@@ -60,7 +60,7 @@ void print_summary(const SkeletonResult& r) {
 }
 
 void add_input_options(CLI::App* c, std::string& input, PipelineOptions& opt) {
-    c->add_option("INPUT", input, "PNG or PNM image")->required();
+    c->add_option("INPUT", input, "PNG or PNM image (digitize: also SVG)")->required();
     c->add_option("--T", opt.skeleton.T, "contour fit threshold in pixels")
         ->check(CLI::Range(0.1, 1000.0))->capture_default_str();
     c->add_option("--s", opt.skeleton.s, "pruning scale of Eq. 3.5")
