@@ -26,6 +26,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(TEXT REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+# cpp-httplib: Debian builds it as a library; its pkg-config file carries the
+# definitions (TLS, compression) the library was built with, which change its
+# classes' layout, so they must be the same here.
+find_path(HTTPLIB_INCLUDE httplib.h REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 file(GLOB_RECURSE SATINFLOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(satinflow STATIC ${SATINFLOW_SOURCES})
@@ -35,11 +40,26 @@ target_include_directories(satinflow
 target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT PkgConfig::RSVG)
 target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
 
+# The server of `satinflow serve`, with server/assets compiled in.
+file(GLOB SATINFLOW_SERVER_ASSETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/assets/*)
+set(SATINFLOW_SERVER_ASSETS_CPP ${CMAKE_BINARY_DIR}/generated/server_assets.cpp)
+add_custom_command(OUTPUT ${SATINFLOW_SERVER_ASSETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DASSET_DIR=${CMAKE_SOURCE_DIR}/server/assets -DOUTPUT=${SATINFLOW_SERVER_ASSETS_CPP}
+          -P ${CMAKE_SOURCE_DIR}/server/embed_assets.cmake
+  DEPENDS ${SATINFLOW_SERVER_ASSETS} ${CMAKE_SOURCE_DIR}/server/embed_assets.cmake
+  COMMENT "Embedding server/assets")
+file(GLOB SATINFLOW_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/*.cpp)
+add_library(satinflow_server STATIC ${SATINFLOW_SERVER_SOURCES} ${SATINFLOW_SERVER_ASSETS_CPP})
+target_include_directories(satinflow_server
+  PUBLIC ${CMAKE_SOURCE_DIR}/server
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(satinflow_server PUBLIC satinflow PkgConfig::HTTPLIB)
+
 file(GLOB SATINFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
 add_executable(satinflow_cli ${SATINFLOW_CLI_SOURCES})
 set_target_properties(satinflow_cli PROPERTIES OUTPUT_NAME satinflow)
 target_include_directories(satinflow_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(satinflow_cli PRIVATE satinflow CLI11::CLI11)
+target_link_libraries(satinflow_cli PRIVATE satinflow satinflow_server CLI11::CLI11)
 
 if(SATINFLOW_TESTS)
   enable_testing()
@@ -48,7 +68,7 @@ if(SATINFLOW_TESTS)
   file(GLOB SATINFLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(satinflow_tests ${SATINFLOW_TEST_SOURCES})
   target_include_directories(satinflow_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(satinflow_tests PRIVATE satinflow GTest::gtest GTest::gtest_main Freetype::Freetype)
+  target_link_libraries(satinflow_tests PRIVATE satinflow satinflow_server GTest::gtest GTest::gtest_main Freetype::Freetype)
   target_compile_definitions(satinflow_tests PRIVATE
     SATINFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SATINFLOW_CLI="$<TARGET_FILE:satinflow_cli>")

@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "batch.hpp"
+#include "outputs.hpp"
+#include "serve.hpp"
 #include "check/quality_json.hpp"
 #include "check/stitch_report.hpp"
 #include "io/inkstitch_svg.hpp"
@@ -59,8 +62,11 @@ void print_summary(const SkeletonResult& r) {
         r.wall_ms);
 }
 
-void add_input_options(CLI::App* c, std::string& input, PipelineOptions& opt) {
+void add_input(CLI::App* c, std::string& input) {
     c->add_option("INPUT", input, "PNG or PNM image (digitize: also SVG)")->required();
+}
+
+void add_input_options(CLI::App* c, PipelineOptions& opt) {
     c->add_option("--T", opt.skeleton.T, "contour fit threshold in pixels")
         ->check(CLI::Range(0.1, 1000.0))->capture_default_str();
     c->add_option("--s", opt.skeleton.s, "pruning scale of Eq. 3.5")
@@ -104,10 +110,6 @@ void print_design_summary(const DigitizeResult& r, const QualityReport& q) {
                 r.skeleton_ms, r.design_ms, r.skeleton.wall_ms + r.design_wall_ms);
 }
 
-// Lettering's working resolution unless --px-per-mm: strokes of 20 mm text
-// are still 3 pixels and more (and min_em_px keeps small text finer).
-constexpr double text_px_per_mm = 8.0;
-
 // "#RRGGBB" (or without the #) as a thread.
 Thread parse_thread(const std::string& text) {
     const std::string hex = !text.empty() && text[0] == '#' ? text.substr(1) : text;
@@ -131,47 +133,15 @@ int run_skeleton(const std::string& input, const PipelineOptions& opt, const std
     return 0;
 }
 
-struct Outputs {
-    std::vector<std::string> formats{"dst", "pes", "jef", "exp", "csv"};
-    bool sew = true;
-    PreviewOptions preview;
-};
-
-// The quality check and, for a sewn design, the stitch report, as one JSON
-// object.
-nlohmann::json check_json(const Design& d, const QualityReport& q) {
-    nlohmann::json j = quality_to_json(q);
-    if (!d.stitches.stitches.empty()) {
-        const nlohmann::json report = stitch_report_to_json(measure_stitches(d.stitches, d));
-        for (const auto& [k, v] : report.items()) j[k] = v;
-    }
-    return j;
-}
-
-std::string check_text(const Design& d, const QualityReport& q) {
-    std::string t = quality_to_text(q);
-    if (!d.stitches.stitches.empty()) t += stitch_report_text(measure_stitches(d.stitches, d));
-    return t;
-}
-
-// Sews a digitized design and writes every output named `stem`.
+// Sews a digitized design, writes every output named `stem` and prints the
+// summary, or the check as JSON.
 int write_design(DigitizeResult r, const std::string& stem, const StitchOptions& so, const Outputs& outs,
                  const std::string& out_dir, bool json, const CheckOptions& check) {
-    if (outs.sew) r.design.stitches = sew_design(r.design, so);
-    const QualityReport q = check_design(r.design, check);
-    ensure_directory(out_dir);
-    write_design_file((fs::path(out_dir) / (stem + ".design.json")).string(), r.design);
-    write_file_atomic(fs::path(out_dir) / (stem + ".design.svg"), design_to_svg(r.design));
-    if (outs.sew) {
-        write_machine_files(out_dir, stem, r.design.stitches, outs.formats);
-        write_file_atomic(fs::path(out_dir) / (stem + ".inkstitch.svg"), inkstitch_svg(r.design, so));
-        PreviewOptions po = outs.preview;
-        write_preview((fs::path(out_dir) / (stem + ".preview.png")).string(), r.design.stitches, po);
-    }
-    if (json) std::cout << check_json(r.design, q).dump(2) << "\n";
+    const WrittenDesign w = write_design_outputs(r, stem, so, outs, out_dir, check);
+    if (json) std::cout << check_json(w).dump(2) << "\n";
     else {
-        print_design_summary(r, q);
-        if (outs.sew) std::printf("%s", stitch_report_text(measure_stitches(r.design.stitches, r.design)).c_str());
+        print_design_summary(r, w.quality);
+        if (w.stitch_report) std::printf("%s", stitch_report_text(*w.stitch_report).c_str());
     }
     return 0;
 }
@@ -201,7 +171,8 @@ int main(int argc, char** argv) {
     bool json = false, strict = false;
     PipelineOptions sk_opt;
     auto* sk = app.add_subcommand("skeleton", "pruned, vectorized skeleton of every shape of an image");
-    add_input_options(sk, input, sk_opt);
+    add_input(sk, input);
+    add_input_options(sk, sk_opt);
     sk->add_option("-o,--output", out_dir, "output folder (made if missing)");
     sk->add_flag("--json", json, "print the summary as JSON on standard output");
 
@@ -268,7 +239,8 @@ int main(int argc, char** argv) {
     dg->add_flag("--json", json, "print the quality check as JSON on standard output");
     };
     auto* dg = app.add_subcommand("digitize", "segment boundaries, regions, direction lines, stitches and machine files of every shape");
-    add_input_options(dg, input, dg_opt.pipeline);
+    add_input(dg, input);
+    add_input_options(dg, dg_opt.pipeline);
     add_design_options(dg);
 
     TextOptions tx_opt;
@@ -280,6 +252,16 @@ int main(int argc, char** argv) {
     tx->add_option("--threads", dg_opt.pipeline.threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
     add_design_options(tx);
 
+    BatchOptions bt_opt;
+    auto* bt = app.add_subcommand("batch", "many images digitized into one folder, a few at a time, with a report");
+    bt->add_option("IN", bt_opt.inputs, "images, and folders of images (.png .pnm .pbm .pgm .ppm .svg)")->required();
+    add_input_options(bt, dg_opt.pipeline);
+    add_design_options(bt);
+    bt->get_option("--output")->required();
+    bt->get_option("--json")->description("print the report as JSON on standard output instead of the table");
+    bt->add_option("-j,--jobs", bt_opt.jobs, "files at once (default: all cores)")->check(CLI::Range(1, 1024));
+    bt->add_flag("--force", bt_opt.force, "redo the files that are up to date");
+
     CheckOptions ck_opt;
     std::string design_path;
     auto* ck = app.add_subcommand("check", "quality check of a design file (the thesis's error table)");
@@ -287,6 +269,9 @@ int main(int argc, char** argv) {
     ck->add_flag("--lettering", ck_opt.lettering, "the design is text");
     ck->add_flag("--json", json, "print the result as JSON on standard output");
     ck->add_flag("--strict", strict, "exit with 4 when the design has errors 3 or 4 or ends off the boundary");
+
+    server::ServerOptions sv_opt;
+    auto* sv = add_serve_command(app, sv_opt);
 
     try {
         app.parse(argc, argv);
@@ -302,8 +287,9 @@ int main(int argc, char** argv) {
     }
 
     try {
+        if (sv->parsed()) return server::run_server(sv_opt);
         if (sk->parsed()) return run_skeleton(input, sk_opt, out_dir, json);
-        if (dg->parsed() || tx->parsed()) {
+        if (dg->parsed() || tx->parsed() || bt->parsed()) {
             dg_opt.design.continuity = continuity == "tangent" ? ContinuityRule::tangent : ContinuityRule::global;
             st_opt.underlay = underlay == "none"         ? UnderlayChoice::none
                               : underlay == "center"     ? UnderlayChoice::center_walk
@@ -320,13 +306,21 @@ int main(int argc, char** argv) {
                     throw InputError("--format: unknown format \"" + f + "\" (dst, pes, jef, exp, csv)");
                 outs.formats.push_back(f);
             }
+            if (bt->parsed()) {
+                bt_opt.out_dir = out_dir;
+                bt_opt.json = json;
+                bt_opt.digitize = dg_opt;
+                bt_opt.stitch = st_opt;
+                bt_opt.outputs = outs;
+                bt_opt.fingerprint = options_fingerprint(*bt, {"output", "jobs", "force", "json", "threads"});
+                return run_batch(bt_opt);
+            }
             if (dg->parsed()) return write_design(digitize_file(input, dg_opt), fs::path(input).stem().string(), st_opt, outs, out_dir, json, {});
-            // Lettering: 10 mm tall unless a size is given, rendered at the
-            // working resolution (text_px_per_mm unless --px-per-mm).
-            if (dg_opt.width_mm <= 0 && dg_opt.height_mm <= 0 && dg_opt.dpi <= 0) dg_opt.height_mm = 10;
-            const double ppm = tx->get_option("--px-per-mm")->count() ? dg_opt.px_per_mm : text_px_per_mm;
-            if (dg_opt.height_mm > 0) tx_opt.height_px = dg_opt.height_mm * ppm;
-            else if (dg_opt.width_mm > 0) tx_opt.width_px = dg_opt.width_mm * ppm;
+            // Lettering: 10 mm tall unless a size is given (--dpi: as rendered),
+            // at text_px_per_mm unless --px-per-mm.
+            if (dg_opt.dpi <= 0)
+                size_lettering(tx_opt, dg_opt.height_mm, dg_opt.width_mm,
+                               tx->get_option("--px-per-mm")->count() ? dg_opt.px_per_mm : text_px_per_mm);
             const RenderedText rendered = render_text(text, tx_opt);
             for (char32_t c : rendered.missing)
                 std::fprintf(stderr, "satinflow: warning: %s has no glyph for U+%04X; it is left out\n",

@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libpng-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-liberation
-          python3-jsonschema inkscape libcairo2-dev libharfbuzz-dev libfontconfig-dev librsvg2-dev)
+          python3-jsonschema inkscape libcairo2-dev libharfbuzz-dev libfontconfig-dev librsvg2-dev
+          libcpp-httplib-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,9 +3,39 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace satinflow::test {
+
+CliRun run_cli(const std::string& args, const std::filesystem::path& dir) {
+    const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cmd =
+        std::string(SATINFLOW_CLI) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return r;
+}
+
+std::filesystem::path fresh_temp_dir(const std::string& name) {
+    std::string n = name;
+    for (auto& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '-';
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("satinflow-" + n + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
 
 Mask render_glyph(const std::string& font_file, char32_t ch, int pixel_height, double degrees) {
     FT_Library lib;

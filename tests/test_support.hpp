@@ -157,6 +157,20 @@ inline std::string read_text(const std::filesystem::path& p) {
     return ss.str();
 }
 
+// A run of the command-line program (SATINFLOW_CLI): its exit code and what
+// it wrote on standard output and standard error.
+struct CliRun {
+    int code = -1;
+    std::string out, err;
+};
+
+// Runs `satinflow ARGS` through the shell (ARGS quoted as the shell needs),
+// its output captured in files in `dir`.
+CliRun run_cli(const std::string& args, const std::filesystem::path& dir);
+
+// An empty folder of its own under the system's temporary folder.
+std::filesystem::path fresh_temp_dir(const std::string& name);
+
 // A glyph rendered at `pixel_height` and rotated by `degrees`, with a margin,
 // thresholded at half coverage.
 Mask render_glyph(const std::string& font_file, char32_t ch, int pixel_height, double degrees = 0);

@@ -30,6 +30,15 @@ struct RenderedText {
     std::vector<char32_t> missing;  // characters the font has no glyph for
 };
 
+// Lettering's working resolution when none is asked for: strokes of 20 mm
+// text are still 3 pixels and more (and min_em_px keeps small text finer).
+inline constexpr double text_px_per_mm = 8.0;
+
+// The rendering size of lettering whose design is `height_mm` tall (else
+// `width_mm` wide; both 0: 10 mm tall, which is then set in them) at
+// px_per_mm working pixels a millimetre.
+void size_lettering(TextOptions& text, double& height_mm, double& width_mm, double px_per_mm);
+
 // Lines are separated by '\n'. Throws InputError for empty text, text over
 // max_chars, invalid UTF-8, or a font that cannot be found or read.
 RenderedText render_text(const std::string& utf8, const TextOptions& options = {});

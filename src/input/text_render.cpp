@@ -96,6 +96,12 @@ struct FtLibrary {
 
 }  // namespace
 
+void size_lettering(TextOptions& text, double& height_mm, double& width_mm, double px_per_mm) {
+    if (height_mm <= 0 && width_mm <= 0) height_mm = 10;
+    text.height_px = height_mm > 0 ? height_mm * px_per_mm : 0;
+    text.width_px = height_mm > 0 ? 0 : width_mm * px_per_mm;
+}
+
 RenderedText render_text(const std::string& utf8, const TextOptions& o) {
     const std::vector<char32_t> text = decode_utf8(utf8);
     if (text.size() > o.max_chars) throw InputError("text: over " + std::to_string(o.max_chars) + " characters");

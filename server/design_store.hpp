@@ -1,0 +1,75 @@
+// The results of recent digitize requests, in memory, for
+// GET /api/designs/<id>/<file>: at most a number of designs and of bytes,
+// the least recently used dropped first (the newest is always kept). Ids
+// are 128 random bits in hex, so one client cannot guess another's.
+// Thread-safe.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+namespace satinflow::server {
+
+// The files of a design, each with its key in the answer's "files", its
+// name in the URL, the ending of its download name and its content type.
+struct DesignFileKind {
+    std::string_view key;
+    std::string_view name;
+    std::string_view download_suffix;
+    std::string_view content_type;
+};
+
+inline constexpr std::array<DesignFileKind, 9> design_file_kinds{{
+    {"dst", "design.dst", ".dst", "application/octet-stream"},
+    {"pes", "design.pes", ".pes", "application/octet-stream"},
+    {"jef", "design.jef", ".jef", "application/octet-stream"},
+    {"exp", "design.exp", ".exp", "application/octet-stream"},
+    {"csv", "design.csv", ".csv", "text/csv; charset=utf-8"},
+    {"inkstitch_svg", "design.inkstitch.svg", ".inkstitch.svg", "image/svg+xml"},
+    {"design_json", "design.json", ".design.json", "application/json"},
+    {"design_svg", "design.svg", ".design.svg", "image/svg+xml"},
+    {"preview_png", "preview.png", ".preview.png", "image/png"},
+}};
+
+// Index of the file called `name` in design_file_kinds, or -1.
+int design_file_index(std::string_view name);
+
+struct StoredDesign {
+    std::string stem;  // download names are stem + suffix
+    std::array<std::string, design_file_kinds.size()> files;
+    size_t bytes() const;
+};
+
+class DesignStore {
+public:
+    DesignStore(size_t max_designs, size_t max_bytes);
+
+    // Keeps the design and returns its new id.
+    std::string put(std::shared_ptr<const StoredDesign> design);
+    // The design, now the most recently used; nullptr for an unknown id.
+    std::shared_ptr<const StoredDesign> get(const std::string& id);
+    size_t size() const;
+
+private:
+    struct Entry {
+        std::string id;
+        std::shared_ptr<const StoredDesign> design;
+    };
+    void evict();
+
+    const size_t max_designs_, max_bytes_;
+    mutable std::mutex mutex_;
+    std::list<Entry> order_;  // most recently used first
+    std::unordered_map<std::string, std::list<Entry>::iterator> by_id_;
+    size_t bytes_ = 0;
+    std::random_device random_;
+};
+
+}  // namespace satinflow::server

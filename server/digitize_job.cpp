@@ -1,0 +1,202 @@
+// The stages of a digitize request with the limits between them.
+#include "digitize_job.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+
+#include "api_error.hpp"
+#include "check/quality_json.hpp"
+#include "check/stitch_report.hpp"
+#include "image_size.hpp"
+#include "io/design_json.hpp"
+#include "io/design_svg.hpp"
+#include "io/inkstitch_svg.hpp"
+#include "io/machine/machine_files.hpp"
+#include "raster/image_io.hpp"
+#include "satinflow/check.hpp"
+#include "satinflow/error.hpp"
+
+namespace satinflow::server {
+namespace {
+
+// Text rendering goes through fontconfig and FreeType one request at a time.
+std::mutex text_mutex;
+
+std::string count(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+}
+
+std::string mm(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return buf;
+}
+
+class Deadline {
+public:
+    Deadline(Clock::time_point start, int limit_s) : end_(start + std::chrono::seconds(limit_s)), limit_s_(limit_s) {}
+    void check(const char* done) const {
+        if (Clock::now() > end_)
+            throw ApiError(503, "digitizing took longer than the server's limit of " + std::to_string(limit_s_) +
+                                    " s (--timeout-s); stopped after " + done);
+    }
+
+private:
+    Clock::time_point end_;
+    int limit_s_;
+};
+
+void check_pixels(double pixels, uint64_t max, const std::string& what) {
+    if (pixels > double(max))
+        throw ApiError(413, what + " is " + count(pixels) + " pixels, over the server's limit of " +
+                                std::to_string(max) + " (--max-pixels)");
+}
+
+// Letters, digits, '-' and '_' of `s` (others become '_'), at most `max`.
+std::string safe_name(std::string_view s, size_t max, bool dots) {
+    std::string out;
+    for (char c : s) {
+        if (out.size() == max) break;
+        const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' ||
+                        c == '_' || (dots && c == '.');
+        out += ok ? c : '_';
+    }
+    return out;
+}
+
+nlohmann::json quality_json(const QualityReport& q, const StitchReport& s) {
+    nlohmann::json j = quality_to_json(q);
+    const nlohmann::json report = stitch_report_to_json(s);
+    for (const auto& [k, v] : report.items()) j[k] = v;
+    return j;
+}
+
+std::string dump(const nlohmann::json& j, int indent) {
+    return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// From the decoded image on: digitize, sew, check and encode.
+JobResult finish(const Image& image, const std::string& source, const std::string& stem, RequestOptions o,
+                 bool lettering, const JobLimits& limits, const Deadline& deadline) {
+    const double scale = o.digitize.pipeline.scale;
+    check_pixels(double(image.width) * double(image.height), limits.max_pixels,
+                 lettering ? "the rendered text" : "the image");
+    check_pixels(double(image.width) * scale * double(image.height) * scale, limits.max_pixels,
+                 "the working image (scale)");
+    o.digitize.pipeline.threads = limits.threads;
+    o.digitize.pipeline.load.max_pixels = limits.max_pixels;
+
+    DigitizeResult r;
+    try {
+        r = digitize_image(image, o.digitize);
+    } catch (const InputError& e) {
+        throw ApiError(422, e.what());
+    }
+    Design& d = r.design;
+    d.source = source;
+    if (d.shapes.empty()) throw ApiError(422, "no shape found");
+    const double w_mm = d.working_width / d.px_per_mm, h_mm = d.working_height / d.px_per_mm;
+    if (!(std::max(w_mm, h_mm) <= limits.max_design_mm))
+        throw ApiError(413, "the design would be " + mm(w_mm) + " x " + mm(h_mm) + " mm, over the server's limit of " +
+                                mm(limits.max_design_mm) + " mm a side");
+    check_pixels((w_mm * o.preview.px_per_mm + 1) * (h_mm * o.preview.px_per_mm + 1), limits.max_pixels,
+                 "the preview (preview_px_per_mm)");
+    deadline.check("the design");
+
+    JobResult out;
+    auto files = std::make_shared<StoredDesign>();
+    files->stem = stem;
+    try {
+        d.stitches = sew_design(d, o.stitch);
+        size_t stitches = 0;
+        for (const Stitch& s : d.stitches.stitches) stitches += s.command == StitchCommand::stitch;
+        if (stitches == 0) throw ApiError(422, "nothing to sew: every shape is too small for a stitch");
+        deadline.check("sewing");
+
+        CheckOptions check;
+        check.lettering = lettering;
+        out.quality = quality_json(check_design(d, check), measure_stitches(d.stitches, d));
+        deadline.check("the quality check");
+
+        auto& f = files->files;
+        f[design_file_index("design.dst")] = dst_bytes(d.stitches, stem);
+        f[design_file_index("design.pes")] = pes_bytes(d.stitches, stem);
+        f[design_file_index("design.jef")] = jef_bytes(d.stitches);
+        f[design_file_index("design.exp")] = exp_bytes(d.stitches);
+        f[design_file_index("design.csv")] = stitch_csv(d.stitches);
+        deadline.check("the machine files");
+        f[design_file_index("design.inkstitch.svg")] = inkstitch_svg(d, o.stitch);
+        f[design_file_index("design.svg")] = design_to_svg(d);
+        out.design = design_to_json(d);
+        f[design_file_index("design.json")] = dump(out.design, 1) + "\n";
+        deadline.check("the SVG and design files");
+        f[design_file_index("preview.png")] = preview_png(d.stitches, o.preview);
+    } catch (const InputError& e) {
+        throw ApiError(422, e.what());
+    }
+    out.files = std::move(files);
+    return out;
+}
+
+}  // namespace
+
+JobResult digitize_upload(const std::string& bytes, const std::string& filename, RequestOptions o,
+                          const JobLimits& limits, Clock::time_point start) {
+    const Deadline deadline(start, limits.timeout_s);
+    if (const auto size = declared_image_size(bytes))
+        check_pixels(double(size->width) * double(size->height), limits.max_pixels, "the image");
+    Image image;
+    try {
+        LoadOptions load;
+        load.max_pixels = limits.max_pixels;
+        image = decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), load);
+    } catch (const InputError& e) {
+        throw ApiError(400, std::string("file: ") + e.what());
+    }
+    deadline.check("decoding");
+    const std::string base = std::filesystem::path(filename).filename().string();
+    const std::string source = base.empty() ? "upload" : safe_name(base, 100, true);
+    std::string stem = o.name.empty() ? safe_name(std::filesystem::path(base).stem().string(), 32, false) : o.name;
+    if (stem.empty()) stem = "design";
+    return finish(image, source, stem, std::move(o), false, limits, deadline);
+}
+
+JobResult digitize_text(const std::string& text, RequestOptions o, const JobLimits& limits, Clock::time_point start) {
+    const Deadline deadline(start, limits.timeout_s);
+    TextOptions to;
+    to.font = o.font;
+    to.max_chars = limits.max_text_chars;
+    // As the text command does: 10 mm unless a size is given, one layer,
+    // letters in reading order.
+    if (o.digitize.dpi <= 0)
+        size_lettering(to, o.digitize.height_mm, o.digitize.width_mm, o.px_per_mm_given ? o.digitize.px_per_mm : text_px_per_mm);
+    o.digitize.one_layer = true;
+    o.stitch.order = ShapeOrder::reading;
+    if (text.size() > 4 * limits.max_text_chars)
+        throw ApiError(400, "text: over " + std::to_string(limits.max_text_chars) + " characters");
+    RenderedText rendered;
+    try {
+        std::lock_guard lock(text_mutex);
+        rendered = render_text(text, to);
+    } catch (const InputError& e) {
+        throw ApiError(400, e.what());
+    }
+    deadline.check("rendering the text");
+    const std::string font_name = std::filesystem::path(rendered.font_file).filename().string();
+    std::vector<std::string> warnings;
+    for (char32_t c : rendered.missing) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "U+%04X", unsigned(c));
+        warnings.push_back(font_name + " has no glyph for " + buf + "; it is left out");
+    }
+    const std::string stem = o.name.empty() ? "text" : o.name;
+    JobResult r = finish(rendered.image, "text in " + font_name, stem, std::move(o), true, limits, deadline);
+    r.warnings = std::move(warnings);
+    return r;
+}
+
+}  // namespace satinflow::server
