@@ -156,13 +156,18 @@ nlohmann::json word_to_dst(int repeat) {
     size_t stitches = 0;
     for (int r = 0; r < repeat; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
+        // As `satinflow text WORD --height-mm 20` does it.
         TextOptions to;
         to.font = "Liberation Serif";
-        const RenderedText text = render_text(word, to);
         DigitizeOptions o = one_thread();
         o.height_mm = 20;
+        o.one_layer = true;
+        size_lettering(to, o.height_mm, o.width_mm, text_px_per_mm);
+        const RenderedText text = render_text(word, to);
         const DigitizeResult res = digitize_image(text.image, o);
-        const StitchPlan plan = sew_design(res.design);
+        StitchOptions so;
+        so.order = ShapeOrder::reading;
+        const StitchPlan plan = sew_design(res.design, so);
         const std::string dst = dst_bytes(plan, "word");
         ms.push_back(ms_since(t0));
         stitches = 0;
