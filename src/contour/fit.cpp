@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "geometry/bezier_nearest.hpp"
@@ -19,43 +21,48 @@ struct Span {
     int b = 0;  // next knot (b > a; indices taken modulo n)
 };
 
-// Fits spans of the loop; the points of the current span are kept.
+// Fits spans of the loop. The loop is kept twice in a row, so that every
+// span's pixels are contiguous.
 class Fitter {
 public:
-    Fitter(const std::vector<Vec2>& loop, const ContourFitOptions& o) : loop_(loop), o_(o) {}
+    Fitter(const std::vector<Vec2>& loop, const ContourFitOptions& o) : o_(o) {
+        twice_.reserve(2 * loop.size());
+        twice_.insert(twice_.end(), loop.begin(), loop.end());
+        twice_.insert(twice_.end(), loop.begin(), loop.end());
+    }
 
-    // Gathers the pixels a..b (inclusive, cyclic) and fits them.
+    // Fits the pixels a..b (inclusive, cyclic; a < n, b < a + n).
     const FittedCurve& fit(Span s) {
-        pts_.clear();
-        const int n = int(loop_.size());
-        for (int i = s.a; i <= s.b; ++i) pts_.push_back(loop_[i % n]);
-        fit_ = fit_points(pts_, o_.linear, o_.T);
+        span_ = s;
+        fit_ = fit_points(points(), o_.linear, o_.T);
         return fit_;
     }
     // Where to split the current span: the interior pixel farthest from its
     // curve point (the parametric distance, as in Ramer's and Schneider's
     // splitting); -1 for a span without interior pixels.
-    int split_index() const {
-        int at = -1;
-        double best = -1;
-        for (size_t i = 1; i + 1 < pts_.size(); ++i) {
-            double d = norm2(pts_[i] - fit_.bezier.eval(fit_.t[i]));
-            if (d > best) { best = d; at = int(i); }
-        }
-        return at;
-    }
+    int split_index() const { return fit_.worst; }
     // Whether every pixel of the current span is within T of the curve (the
     // true, nearest-point distance).
     bool fits() const {
-        return worst_violation(fit_, pts_, [&](size_t) { return o_.T; }, true).index < 0;
+        return worst_violation(fit_, points(), [&](size_t) { return o_.T; }, true, o_.T).index < 0;
     }
+    // Hands over the current fit (fit() must come before the next use).
+    FittedCurve take() { return std::move(fit_); }
+    // The count pixels from index first on (cyclic; first < n, count <= n).
+    std::span<const Vec2> pixels(int first, int count) const { return {twice_.data() + first, size_t(count)}; }
 
 private:
-    const std::vector<Vec2>& loop_;
+    std::span<const Vec2> points() const {
+        return {twice_.data() + span_.a, size_t(span_.b - span_.a + 1)};
+    }
+
     ContourFitOptions o_;
-    std::vector<Vec2> pts_;
+    std::vector<Vec2> twice_;
+    Span span_;
     FittedCurve fit_;
 };
+
+uint64_t span_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
 
 }  // namespace
 
@@ -88,6 +95,11 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
 
     Fitter fitter(loop, o);
     std::vector<int> knots;  // sorted, cyclic; a span runs from knots[i] to knots[i+1] (or n + knots[0])
+    // Spans whose fit was found not to fit (they are not tried again: the
+    // same pixels give the same fit), and the fits of the spans that are
+    // pieces now (kept for the pixels' parameters at the end).
+    std::unordered_set<uint64_t> misfits;
+    std::unordered_map<uint64_t, FittedCurve> accepted;
     // Split: recursive subdivision with an explicit stack, in contour order.
     std::vector<Span> stack{{far, n}, {0, far}};
     while (!stack.empty()) {
@@ -95,6 +107,7 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
         stack.pop_back();
         fitter.fit(s);
         if (s.b - s.a + 1 > kMinSplit && !fitter.fits()) {
+            misfits.insert(span_key(s.a, s.b));
             const int at = fitter.split_index();
             const int k = s.a + at;
             if (at > 0 && k < s.b) {
@@ -104,11 +117,11 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             }
         }
         knots.push_back(s.a);
+        accepted[span_key(s.a, s.b)] = fitter.take();
     }
     // Merge: remove a knot while the merged piece still fits, until stable.
-    // A merged span that did not fit is not tried again in a later pass (its
-    // knots are the same, so is its fit).
-    std::unordered_set<uint64_t> misfits;
+    // A merged span that did not fit, in this phase or when it was split, is
+    // not tried again.
     bool changed = true;
     while (changed && knots.size() > 2) {
         changed = false;
@@ -116,12 +129,17 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             size_t prev = (i + knots.size() - 1) % knots.size(), next = (i + 1) % knots.size();
             int a = knots[prev], b = knots[next];
             if (b <= a) b += n;
-            const uint64_t key = uint64_t(uint32_t(a)) << 32 | uint32_t(b);
+            const uint64_t key = span_key(a, b);
             if (misfits.count(key)) continue;
             fitter.fit({a, b});
             if (!fitter.fits()) {
                 misfits.insert(key);
             } else {
+                int mid = knots[i];
+                if (mid <= a) mid += n;
+                accepted.erase(span_key(a, mid));
+                accepted.erase(span_key(knots[i], b - (mid - knots[i])));
+                accepted[key] = fitter.take();
                 knots.erase(knots.begin() + long(i));
                 changed = true;
                 --i;
@@ -130,18 +148,26 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     }
     std::sort(knots.begin(), knots.end());
 
+    std::vector<double> nearest;
     for (size_t i = 0; i < knots.size(); ++i) {
         int a = knots[i];
         int b = i + 1 < knots.size() ? knots[i + 1] : knots[0] + n;
         ContourPiece p;
         p.first = a;
         p.count = b - a;
-        const FittedCurve& f = fitter.fit({a, b});
+        auto it = accepted.find(span_key(a, b));
+        const FittedCurve& f = it != accepted.end() ? it->second : fitter.fit({a, b});
         p.bezier = f.bezier;
         const int id = int(out.pieces.size());
+        // Every pixel after the knot: the parameter of its nearest point.
+        const int inner = b - a - 1;
+        nearest.resize(size_t(std::max(inner, 0)));
+        if (inner > 0)
+            nearest_parameters_near(p.bezier, fitter.pixels(a + 1, inner), std::span(f.t).subspan(1, size_t(inner)),
+                                    nearest);
         for (int j = a; j < b; ++j) {
             out.piece_of[j % n] = id;
-            out.t[j % n] = j == a ? 0.0 : nearest_point_near(p.bezier, loop[j % n], f.t[j - a]).t;
+            out.t[j % n] = j == a ? 0.0 : nearest[size_t(j - a - 1)];
         }
         out.pieces.push_back(p);
     }

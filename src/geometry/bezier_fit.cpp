@@ -24,16 +24,16 @@ std::vector<double> chord_parameters(std::span<const Vec2> pts) {
     return t;
 }
 
-Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t) {
+namespace {
+
+// The least-squares solve over the points' bases.
+Bezier solve_cubic(std::span<const Vec2> pts, std::span<const CubicBasis> basis) {
     const Vec2 p0 = pts.front();
     const Vec2 p3 = pts.back();
-    if (pts.size() < 3 || t.size() != pts.size()) return Bezier::line(p0, p3);
-
     double a1 = 0.0, a2 = 0.0, a12 = 0.0;
     Vec2 c1, c2;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-        const double s = t[i], u = 1.0 - s;
-        const double b0 = u * u * u, b1 = 3.0 * u * u * s, b2 = 3.0 * u * s * s, b3 = s * s * s;
+        const double b0 = basis[i].b0, b1 = basis[i].b1, b2 = basis[i].b2, b3 = basis[i].b3;
         const Vec2 r = pts[i] - p0 * b0 - p3 * b3;  // residual the inner points must explain
         a1 += b1 * b1;
         a2 += b2 * b2;
@@ -48,6 +48,20 @@ Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t) {
     const Vec2 p1 = (c1 * a2 - c2 * a12) / det;
     const Vec2 p2 = (c2 * a1 - c1 * a12) / det;
     return Bezier{{p0, p1, p2, p3}};
+}
+
+}  // namespace
+
+Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t) {
+    if (pts.size() < 3 || t.size() != pts.size()) return Bezier::line(pts.front(), pts.back());
+    std::vector<CubicBasis> basis(t.begin(), t.end());
+    return solve_cubic(pts, basis);
+}
+
+Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t, std::span<CubicBasis> basis) {
+    for (std::size_t i = 0; i < t.size() && i < basis.size(); ++i) basis[i] = CubicBasis(t[i]);
+    if (pts.size() < 3 || t.size() != pts.size()) return Bezier::line(pts.front(), pts.back());
+    return solve_cubic(pts, basis);
 }
 
 }  // namespace satinflow

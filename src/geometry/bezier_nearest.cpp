@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace satinflow {
 namespace {
@@ -267,34 +268,116 @@ NearestPoint nearest_point(const Bezier& c, Vec2 q) {
     return best.result;
 }
 
-NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
-    const std::array<double, 6> coef = nearest_condition(c, q);
-    // The variation-diminishing property: f has at most as many roots in
-    // [0, 1] as its Bernstein coefficients have sign changes. With a single
-    // change from - to +, f has exactly one root there and it is the unique
-    // minimum of |C(t) - q|, both ends included; otherwise solve in full.
-    if (!(coef[0] < 0 && coef[5] > 0)) return nearest_point(c, q);
+namespace {
+
+// The variation-diminishing property: f has at most as many roots in [0, 1]
+// as its Bernstein coefficients have sign changes. With a single change from
+// - to +, f has exactly one root there and it is the unique minimum of
+// |C(t) - q|, both ends included.
+bool single_minimum(const std::array<double, 6>& coef) {
+    if (!(coef[0] < 0 && coef[5] > 0)) return false;
     int changes = 0;
     for (int k = 1; k < 6; ++k)
         if ((coef[k] > 0) != (coef[k - 1] > 0) || coef[k] == 0) ++changes;
-    if (changes != 1) return nearest_point(c, q);
-    // Newton's method kept inside the bracket [lo, hi] with f(lo) < 0 < f(hi),
-    // bisecting whenever a step leaves it.
-    double lo = 0.0, hi = 1.0, t = std::clamp(t0, 0.0, 1.0);
-    for (int iter = 0; iter < 60; ++iter) {
-        const Vec2 d = c.eval(t) - q, d1 = c.derivative(t), d2 = c.second_derivative(t);
-        const double f = dot(d, d1), df = dot(d1, d1) + dot(d, d2);
+    return changes == 1;
+}
+
+// One point's Newton iteration kept inside the bracket [lo, hi] with
+// f(lo) < 0 < f(hi), bisecting whenever a step leaves it.
+struct NewtonState {
+    double lo = 0.0, hi = 1.0, t = 0.0;
+    bool done = false;
+
+    explicit NewtonState(double t0) : t(std::clamp(t0, 0.0, 1.0)) {}
+    // Takes f(t) and f'(t).
+    void step(double f, double df) {
         if (f < 0) lo = t;
         else if (f > 0) hi = t;
-        else break;
+        else {
+            done = true;
+            return;
+        }
         double next = df > 0 ? t - f / df : 0.5 * (lo + hi);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        const bool done = std::abs(next - t) < 1e-13 || hi - lo < 1e-13;
+        done = std::abs(next - t) < 1e-13 || hi - lo < 1e-13;
         t = next;
-        if (done) break;
     }
-    const Vec2 p = c.eval(t);
-    return NearestPoint{t, p, norm2(p - q)};
+};
+
+constexpr int kNewtonIterations = 60;
+
+// f = (C(t) - q) . C'(t) and f' = C'(t) . C'(t) + (C(t) - q) . C''(t).
+void newton_terms(const Bezier& c, Vec2 q, double t, double& f, double& df) {
+    const Vec2 d = c.eval(t) - q, d1 = c.derivative(t), d2 = c.second_derivative(t);
+    f = dot(d, d1);
+    df = dot(d1, d1) + dot(d, d2);
+}
+
+// The same for two points at once, lane by lane: every lane does the same
+// operations in the same order as newton_terms (Bezier::eval, derivative and
+// second_derivative written out), so its results are the same bits.
+typedef double Pair __attribute__((vector_size(16)));
+
+void newton_terms2(const Bezier& c, Pair qx, Pair qy, Pair t, Pair& f, Pair& df) {
+    const Pair u = 1.0 - t;
+    const Pair b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
+    const Pair ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
+    const Pair ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
+    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
+    const Pair w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
+    const Pair d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
+    const Pair d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
+    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
+    const Pair v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
+    const Pair d2x = s0.x * v0 + s1.x * v1;
+    const Pair d2y = s0.y * v0 + s1.y * v1;
+    const Pair dx = ex - qx, dy = ey - qy;
+    f = dx * d1x + dy * d1y;
+    df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+}
+
+}  // namespace
+
+NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
+    if (!single_minimum(nearest_condition(c, q))) return nearest_point(c, q);
+    NewtonState s(t0);
+    for (int iter = 0; iter < kNewtonIterations && !s.done; ++iter) {
+        double f, df;
+        newton_terms(c, q, s.t, f, df);
+        s.step(f, df);
+    }
+    const Vec2 p = c.eval(s.t);
+    return NearestPoint{s.t, p, norm2(p - q)};
+}
+
+void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
+                             std::span<double> t) {
+    // Points with a single minimum go through Newton's method in pairs (two
+    // independent iterations side by side); the others are solved in full.
+    size_t pending = SIZE_MAX;
+    for (size_t i = 0; i < q.size(); ++i) {
+        if (!single_minimum(nearest_condition(c, q[i]))) {
+            t[i] = nearest_point(c, q[i]).t;
+            continue;
+        }
+        if (pending == SIZE_MAX) {
+            pending = i;
+            continue;
+        }
+        const size_t j = pending;
+        pending = SIZE_MAX;
+        NewtonState a(t0[j]), b(t0[i]);
+        const Pair qx = {q[j].x, q[i].x}, qy = {q[j].y, q[i].y};
+        for (int iter = 0; iter < kNewtonIterations && !(a.done && b.done); ++iter) {
+            Pair f, df;
+            newton_terms2(c, qx, qy, Pair{a.t, b.t}, f, df);
+            if (!a.done) a.step(f[0], df[0]);
+            if (!b.done) b.step(f[1], df[1]);
+        }
+        t[j] = a.t;
+        t[i] = b.t;
+    }
+    if (pending != SIZE_MAX) t[pending] = nearest_point_near(c, q[pending], t0[pending]).t;
 }
 
 }  // namespace satinflow

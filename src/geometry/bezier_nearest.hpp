@@ -4,6 +4,7 @@
 // polygon, compared with the curve's two ends.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "satinflow/geometry.hpp"
@@ -23,6 +24,11 @@ NearestPoint nearest_point(const Bezier& c, Vec2 q);
 // iteration does not settle on an interior minimum quickly or when an end of
 // the curve is nearer.
 NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0);
+
+// t[i] = nearest_point_near(c, q[i], t0[i]).t for every i (the same bits),
+// faster: two points' iterations run side by side.
+void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
+                             std::span<double> t);
 
 // Roots in [0, 1] of the polynomial with Bernstein coefficients `coef`
 // (degree = coef.size() - 1), ascending.

@@ -8,18 +8,49 @@ namespace satinflow {
 namespace {
 
 // One Newton step towards the nearest point: t - f(t) / f'(t) with
-// f = (C(t) - p) . C'(t), clamped to [0, 1].
-double newton_step(const Bezier& c, Vec2 p, double t) {
-    const Vec2 d = c.eval(t) - p, d1 = c.derivative(t), d2 = c.second_derivative(t);
+// f = (C(t) - p) . C'(t), clamped to [0, 1]; `at` is C(t).
+double newton_step(const Bezier& c, Vec2 p, double t, Vec2 at) {
+    const Vec2 d = at - p, d1 = c.derivative(t), d2 = c.second_derivative(t);
     const double f = dot(d, d1), df = dot(d1, d1) + dot(d, d2);
     if (std::abs(df) < 1e-12) return t;
     return std::clamp(t - f / df, 0.0, 1.0);
 }
 
-double parametric_error(const Bezier& c, std::span<const Vec2> pts, const std::vector<double>& t) {
+// The parametric error max |p_i - C(t_i)| from the curve's points C(t_i);
+// records the worst interior point in f.
+double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, FittedCurve& f) {
+    const size_t n = pts.size();
+    // (The maximum does not depend on the order: the ends are taken last.)
     double e = 0;
-    for (size_t i = 0; i < pts.size(); ++i) e = std::max(e, norm2(pts[i] - c.eval(t[i])));
+    int worst = -1;
+    double best = -1;
+    bool nan = false;
+    for (size_t i = 1; i + 1 < n; ++i) {
+        const double d = norm2(pts[i] - on[i]);
+        e = std::max(e, d);
+        if (d > best) {
+            best = d;
+            worst = int(i);
+        } else if (d != d) {
+            nan = true;
+        }
+    }
+    e = std::max(e, norm2(pts[0] - on[0]));
+    if (n > 1) e = std::max(e, norm2(pts[n - 1] - on[n - 1]));
+    f.worst = worst;
+    f.worst_distance2 = nan ? std::nan("") : worst < 0 ? 0.0 : best;
     return std::sqrt(e);
+}
+
+// Per-thread buffers of the fits, kept between calls.
+struct Scratch {
+    std::vector<CubicBasis> basis;
+    std::vector<Vec2> on, trial_on;  // curve points at the parameters
+};
+
+Scratch& scratch() {
+    thread_local Scratch s;
+    return s;
 }
 
 }  // namespace
@@ -28,33 +59,45 @@ FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
     FittedCurve f;
     const size_t n = pts.size();
     if (n == 0) return f;
+    Scratch& sc = scratch();
+    sc.on.resize(n);
     if (linear || n < 3) {
         f.bezier = Bezier::line(pts.front(), pts.back());
         f.t.resize(n);
         const Vec2 d = pts.back() - pts.front();
         const double len2 = norm2(d);
-        for (size_t i = 0; i < n; ++i)
+        for (size_t i = 0; i < n; ++i) {
             f.t[i] = len2 > 0 ? std::clamp(dot(pts[i] - pts.front(), d) / len2, 0.0, 1.0) : 0.0;
-        f.param_error = parametric_error(f.bezier, pts, f.t);
+            sc.on[i] = f.bezier.eval(f.t[i]);
+        }
+        f.param_error = parametric_error(pts, sc.on, f);
         return f;
     }
+    sc.basis.resize(n);
+    sc.trial_on.resize(n);
     f.t = chord_parameters(pts);
-    f.bezier = fit_cubic(pts, f.t);
-    f.param_error = parametric_error(f.bezier, pts, f.t);
+    f.bezier = fit_cubic(pts, f.t, sc.basis);
+    for (size_t i = 0; i < n; ++i) sc.on[i] = sc.basis[i].point(f.bezier);
+    f.param_error = parametric_error(pts, sc.on, f);
     // Reparameterising helps a near miss only: a fit several times worse than
     // the target will be split anyway (Schneider's rule of thumb: 4x).
     if (f.param_error > 4 * target) return f;
     std::vector<double> t2;
+    FittedCurve trial;  // the worst point of a trial fit
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
         t2 = f.t;
-        for (size_t i = 1; i + 1 < n; ++i) t2[i] = newton_step(f.bezier, pts[i], t2[i]);
+        for (size_t i = 1; i + 1 < n; ++i) t2[i] = newton_step(f.bezier, pts[i], t2[i], sc.on[i]);
         for (size_t i = 1; i + 1 < n; ++i) t2[i] = std::max(t2[i], t2[i - 1]);
-        Bezier c = fit_cubic(pts, t2);
-        double e = parametric_error(c, pts, t2);
+        Bezier c = fit_cubic(pts, t2, sc.basis);
+        for (size_t i = 0; i < n; ++i) sc.trial_on[i] = sc.basis[i].point(c);
+        double e = parametric_error(pts, sc.trial_on, trial);
         if (e >= f.param_error) break;
         f.bezier = c;
         f.t.swap(t2);
+        sc.on.swap(sc.trial_on);
         f.param_error = e;
+        f.worst = trial.worst;
+        f.worst_distance2 = trial.worst_distance2;
     }
     return f;
 }

@@ -18,6 +18,11 @@ struct FittedCurve {
     Bezier bezier;
     std::vector<double> t;     // per point: its parameter (an approximation of its nearest point)
     double param_error = 0.0;  // max |p_i - C(t_i)|: an upper bound of the true distance
+    // The interior point farthest from its curve point (the first of equals;
+    // -1 without interior points) and |p_i - C(t_i)|^2 there; NaN when some
+    // interior distance is not a number.
+    int worst = -1;
+    double worst_distance2 = 0.0;
 };
 
 // `linear`: the straight segment between the end points. Reparameterises
@@ -34,11 +39,13 @@ struct Violation {
 // exceeds tolerance(i), the one farthest from it. The parametric distance,
 // an upper bound, spares the nearest-point search for points that fit.
 // With first_only, the first violating point found (enough to know that the
-// curve does not fit).
+// curve does not fit). `min_tolerance`, when given, is a lower bound of every
+// tolerance(i): when no parametric distance exceeds it, nothing is looked at.
 template <class Tolerance>
 Violation worst_violation(const FittedCurve& f, std::span<const Vec2> pts, Tolerance tolerance,
-                          bool first_only = false) {
+                          bool first_only = false, double min_tolerance = -1.0) {
     Violation v;
+    if (f.worst_distance2 <= min_tolerance * min_tolerance && min_tolerance >= 0) return v;
     for (size_t i = 1; i + 1 < pts.size(); ++i) {
         const double tol = tolerance(i);
         if (norm2(pts[i] - f.bezier.eval(f.t[i])) <= tol * tol) continue;

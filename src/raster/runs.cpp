@@ -10,12 +10,9 @@ Runs runs_of(const Mask& m, bool set) {
     for (int y = 0; y < m.height; ++y) {
         r.row_begin[y] = r.runs.size();
         const uint8_t* row = m.data.data() + size_t(y) * m.width;
-        int x = 0;
-        while (x < m.width) {
-            while (x < m.width && (row[x] != 0) != set) ++x;
-            if (x == m.width) break;
+        for (int x = next_pixel(row, 0, m.width, set); x < m.width; x = next_pixel(row, x, m.width, set)) {
             const int x0 = x;
-            while (x < m.width && (row[x] != 0) == set) ++x;
+            x = next_pixel(row, x, m.width, !set);
             r.runs.push_back({y, x0, x - 1});
         }
     }

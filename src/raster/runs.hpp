@@ -3,12 +3,58 @@
 // run, used to split a mask into shapes and to check a medial axis's topology.
 #pragma once
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "satinflow/image.hpp"
 
 namespace satinflow {
+
+namespace detail {
+
+// Flags, in the high bit of each byte of the eight pixels v, the bytes that
+// end a search: nonzero ones when looking for a set pixel, zero ones
+// otherwise (then the lowest flagged byte is always a true zero, higher ones
+// may be false alarms).
+inline uint64_t stops(uint64_t v, bool set) {
+    constexpr uint64_t kOnes = 0x0101010101010101ull, kHighs = 0x8080808080808080ull;
+    return set ? ((v | ((v & ~kHighs) + ~kHighs)) & kHighs) : ((v - kOnes) & ~v & kHighs);
+}
+
+}  // namespace detail
+
+// The first x' >= x with (row[x'] != 0) == set, or w when there is none.
+// Eight pixels are tested at a time, so long runs cost little.
+inline int next_pixel(const uint8_t* row, int x, int w, bool set) {
+    if constexpr (std::endian::native == std::endian::little) {
+        while (x + 8 <= w) {
+            uint64_t v;
+            std::memcpy(&v, row + x, 8);
+            if (const uint64_t hit = detail::stops(v, set)) return x + std::countr_zero(hit) / 8;
+            x += 8;
+        }
+    }
+    while (x < w && (row[x] != 0) != set) ++x;
+    return x;
+}
+
+// The same for the pixels of two rows together: the first x' >= x where
+// (a[x'] != 0 || b[x'] != 0) == set.
+inline int next_pixel_either(const uint8_t* a, const uint8_t* b, int x, int w, bool set) {
+    if constexpr (std::endian::native == std::endian::little) {
+        while (x + 8 <= w) {
+            uint64_t u, v;
+            std::memcpy(&u, a + x, 8);
+            std::memcpy(&v, b + x, 8);
+            if (const uint64_t hit = detail::stops(u | v, set)) return x + std::countr_zero(hit) / 8;
+            x += 8;
+        }
+    }
+    while (x < w && (a[x] != 0 || b[x] != 0) != set) ++x;
+    return x;
+}
 
 struct Run {
     int y = 0, x0 = 0, x1 = 0;  // row and inclusive columns

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include "raster/runs.hpp"
 
 namespace satinflow {
 
@@ -11,65 +14,94 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
     if (w == 0 || h == 0) return {};
 
     // Stage 1, per column: the row of the nearest background pixel in the same
-    // column, or -1 when the column has none. Two sweeps over the rows (down,
-    // then up) with one running value per column keep memory access in row
-    // order. Stage 2 overwrites the array row by row with the answer.
-    std::vector<int32_t> row(size_t(w) * h);
+    // column (the one above on a tie), or -1 when the column has none. A sweep
+    // down the rows stores the nearest one above; the sweep up keeps the
+    // nearest one below in one running value per column and finishes each row
+    // in `r`, so memory is walked in row order. Stage 2 then runs on that row
+    // at once, while it is in cache, and overwrites the row with the answer.
+    // (Rows are appended, so that the array is written once.)
+    std::vector<int32_t> out;
+    out.reserve(size_t(w) * h);
     std::vector<int32_t> last(w, -1);
     for (int y = 0; y < h; ++y) {
         const uint8_t* m = mask.data.data() + size_t(y) * w;
-        int32_t* out = row.data() + size_t(y) * w;
-        for (int x = 0; x < w; ++x) {
-            if (!m[x]) last[x] = y;
-            out[x] = last[x];
-        }
+        for (int x = 0; x < w; ++x) last[x] = m[x] ? last[x] : y;
+        out.insert(out.end(), last.begin(), last.end());
     }
     std::fill(last.begin(), last.end(), -1);
-    for (int y = h - 1; y >= 0; --y) {
-        const uint8_t* m = mask.data.data() + size_t(y) * w;
-        int32_t* out = row.data() + size_t(y) * w;
-        for (int x = 0; x < w; ++x) {
-            if (!m[x]) last[x] = y;
-            const int32_t below = last[x], above = out[x];
-            if (below >= 0 && (above < 0 || below - y < y - above)) out[x] = below;
-        }
-    }
 
     // Stage 2, per row: lower envelope of the parabolas
     // f_u(x) = (x - u)^2 + g(u)^2, g(u) = vertical distance in column u.
     // Only shape pixels need an answer (a background pixel is its own
     // feature), and a background column of the row is dominated by the end of
     // its background run that faces the shape, so the envelope is built over
-    // the row's shape columns and those run ends only.
+    // the row's shape columns and those run ends only, found run by run.
     std::vector<int64_t> g2(w);
     std::vector<int> s(w), t(w), cols;
+    std::vector<int64_t> ft(w);  // f_{s[q]}(t[q]): the envelope's value where segment q starts
     std::vector<int32_t> r(w);
+    std::vector<std::pair<int, int>> runs;  // the row's shape runs, inclusive
     cols.reserve(w);
-    for (int y = 0; y < h; ++y) {
-        int32_t* out = row.data() + size_t(y) * w;
-        int32_t* d2 = distance2 ? distance2->data() + size_t(y) * w : nullptr;
+    for (int y = h - 1; y >= 0; --y) {
         const uint8_t* m = mask.data.data() + size_t(y) * w;
-        std::copy(out, out + w, r.begin());
+        int32_t* row = out.data() + size_t(y) * w;
+        int32_t* d2 = distance2 ? distance2->data() + size_t(y) * w : nullptr;
+        const int32_t base = y * w;
+        runs.clear();
         cols.clear();
-        bool any_shape = false;
-        for (int u = 0; u < w; ++u) {
-            any_shape = any_shape || m[u];
-            if (r[u] < 0) continue;
-            const bool bg = !m[u];
-            // The inside of a background run matters only for its own answer.
-            if (bg && !((u > 0 && m[u - 1]) || (u + 1 < w && m[u + 1]))) continue;
-            int64_t d = y - r[u];
-            g2[u] = d * d;
-            cols.push_back(u);
-        }
-        if (!any_shape || cols.empty()) {
-            // No shape pixel in the row (background pixels are their own
-            // features), or no background anywhere (nothing to find).
-            for (int x = 0; x < w; ++x) {
-                if (m[x]) continue;
-                out[x] = y * w + x;
-                if (d2) d2[x] = 0;
+        for (int x = 0; x < w;) {
+            // A run of background: its pixels are their own features (their
+            // squared distances are already 0) and the nearest background
+            // below for the rows above.
+            const int x0 = next_pixel(m, x, w, true);
+            for (; x < x0; ++x) {
+                last[x] = y;
+                row[x] = base + x;
+                r[x] = y;
             }
+            if (x0 == w) break;
+            // A run of shape pixels: the nearer of the background pixels
+            // above and below in each column.
+            x = next_pixel(m, x0, w, false);
+            for (int u = x0; u < x; ++u) {
+                const int32_t below = last[u], above = row[u];
+                // Branch-free, so that the loop runs on vectors.
+                const bool take_below = (below >= 0) & ((above < 0) | (below - y < y - above));
+                r[u] = take_below ? below : above;
+            }
+            runs.push_back({x0, x - 1});
+            // The background pixel before the run (unless it already closed
+            // the previous run), the run's columns with a background pixel,
+            // the background pixel after it.
+            if (x0 > 0 && (cols.empty() || cols.back() != x0 - 1)) {
+                g2[x0 - 1] = 0;
+                cols.push_back(x0 - 1);
+            }
+            // A column whose background is vertically farther than every
+            // pixel of the run is from the run's ends is beaten by an end
+            // everywhere in the run (and beyond it, by the end in between),
+            // so it never is a feature (the lower envelope's winner at any x
+            // is the leftmost of the lowest parabolas there).
+            const int64_t len = x - x0;
+            const int64_t reach = x0 > 0 && x < w ? (len + 1) / 2 : len;
+            const int64_t reach2 = x0 > 0 || x < w ? reach * reach : INT64_MAX;
+            for (int u = x0; u < x; ++u) {
+                if (r[u] < 0) continue;
+                const int64_t d = y - r[u];
+                if (d * d > reach2) continue;
+                g2[u] = d * d;
+                cols.push_back(u);
+            }
+            if (x < w) {
+                g2[x] = 0;
+                cols.push_back(x);
+            }
+        }
+        if (runs.empty()) continue;  // no shape pixel in the row
+        if (cols.empty()) {
+            // No background anywhere: nothing to find.
+            for (int x = 0; x < w; ++x)
+                if (m[x]) row[x] = r[x];
             continue;
         }
         auto f = [&](int x, int u) { return int64_t(x - u) * (x - u) + g2[u]; };
@@ -88,34 +120,46 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
         int q = 0;
         s[0] = cols[0];
         t[0] = 0;
+        ft[0] = f(0, cols[0]);
         for (size_t k = 1; k < cols.size(); ++k) {
             int u = cols[k];
-            while (q >= 0 && f(t[q], s[q]) > f(t[q], u)) --q;
+            while (q >= 0 && ft[q] > f(t[q], u)) --q;
             if (q < 0) {
                 q = 0;
                 s[0] = u;
                 t[0] = 0;
+                ft[0] = f(0, u);
             } else {
                 int64_t wpos = 1 + sep(s[q], u);
                 if (wpos < w) {
                     ++q;
                     s[q] = u;
                     t[q] = int(wpos);
+                    ft[q] = f(t[q], u);
                 }
             }
         }
-        for (int x = w - 1; x >= 0; --x) {
-            while (q > 0 && t[q] > x) --q;
-            if (!m[x] && r[x] == y) {
-                out[x] = y * w + x;  // background: its own feature
-                if (d2) d2[x] = 0;
-                continue;
+        // The shape pixels from right to left, the envelope's segment found
+        // by walking down from its last one; each segment's stretch of a run
+        // at once.
+        for (size_t k = runs.size(); k-- > 0;) {
+            for (int x = runs[k].second; x >= runs[k].first;) {
+                while (q > 0 && t[q] > x) --q;
+                const int u = s[q];
+                const int32_t feature = r[u] * w + u;
+                const int stop = std::max(runs[k].first, t[q]);
+                if (d2) {
+                    for (; x >= stop; --x) {
+                        row[x] = feature;
+                        d2[x] = int32_t(f(x, u));
+                    }
+                } else {
+                    for (; x >= stop; --x) row[x] = feature;
+                }
             }
-            out[x] = r[s[q]] * w + s[q];
-            if (d2) d2[x] = int32_t(f(x, s[q]));
         }
     }
-    return row;
+    return out;
 }
 
 }  // namespace satinflow

@@ -5,20 +5,36 @@
 
 namespace satinflow {
 
+namespace {
+
+// Fibonacci hashing of a crop index into a table of 2^bits slots.
+size_t slot_of(int32_t index, int bits) { return size_t((uint32_t(index) * 2654435769u) >> (32 - bits)); }
+
+}  // namespace
+
 BoundaryParameters::BoundaryParameters(std::vector<std::pair<int32_t, double>> entries) {
-    // Stable sort by index, then keep the last entry of every index.
-    std::stable_sort(entries.begin(), entries.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    // An open-addressing hash table at most two thirds full; entries are
+    // written in order, so a pixel traced twice ends with its last one.
+    bits_ = 1;
+    while ((size_t(1) << bits_) < entries.size() + entries.size() / 2 && bits_ < 31) ++bits_;
+    index_.assign(size_t(1) << bits_, -1);
+    q_.assign(index_.size(), 0.0);
+    const size_t mask = index_.size() - 1;
     for (auto& e : entries) {
-        if (!sorted_.empty() && sorted_.back().first == e.first) sorted_.back() = e;
-        else sorted_.push_back(e);
+        size_t k = slot_of(e.first, bits_);
+        while (index_[k] >= 0 && index_[k] != e.first) k = (k + 1) & mask;
+        index_[k] = e.first;
+        q_[k] = e.second;
     }
+    std::vector<std::pair<int32_t, double>>().swap(entries);  // not kept through the mapping
 }
 
 double BoundaryParameters::at(int32_t index) const {
-    auto it = std::lower_bound(sorted_.begin(), sorted_.end(), index,
-                               [](const auto& e, int32_t i) { return e.first < i; });
-    return it != sorted_.end() && it->first == index ? it->second : 0.0;
+    const size_t mask = index_.size() - 1;
+    for (size_t k = slot_of(index, bits_);; k = (k + 1) & mask) {
+        if (index_[k] == index) return q_[k];
+        if (index_[k] < 0) return 0.0;
+    }
 }
 
 void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
@@ -33,6 +49,7 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
     for (const auto& sc : shape.curves) {
         const auto& chain = shape.chains[sc.chain];
         auto& samples = shape.mapping[sc.id];
+        samples.reserve(sc.t.size());
         for (size_t k = 0; k < sc.t.size(); ++k) {
             const Pixel p = chain.pixels[(sc.first + k) % chain.pixels.size()];
             MappingSample ms;
@@ -41,21 +58,28 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
             const Vec2 c = sc.bezier.eval(ms.t);
             Vec2 tan = sc.bezier.derivative(ms.t);
             if (norm2(tan) < 1e-12) tan = sc.bezier.p[3] - sc.bezier.p[0];
+            const double tan2 = norm2(tan), tan_len = std::sqrt(tan2);
             // Candidates: feature points of the pixel and its 8 neighbours; on
-            // each side the most perpendicular one.
+            // each side the most perpendicular one. Neighbours often share a
+            // feature point, which is weighed once (again it would change
+            // nothing: only a strictly better candidate wins).
             double best_left = -1, best_right = -1;
             const int lx = p.x - shape.origin.x, ly = p.y - shape.origin.y;
-            for (int dy = -1; dy <= 1; ++dy) {
+            int seen[9];
+            int seen_count = 0;
+            for (int dy = -1; dy <= 1 && tan2 >= 1e-12; ++dy) {
                 for (int dx = -1; dx <= 1; ++dx) {
                     int x = lx + dx, y = ly + dy;
                     if (x < 0 || y < 0 || x >= w || y >= h) continue;
                     int f = shape.feature[size_t(y) * w + x];
                     if (f < 0 || curve_of[f] < 0) continue;
+                    if (std::find(seen, seen + seen_count, f) != seen + seen_count) continue;
+                    seen[seen_count++] = f;
                     Vec2 fp{double(f % w + shape.origin.x), double(f / w + shape.origin.y)};
                     Vec2 v = fp - c;
                     double len = norm(v);
-                    if (len < 1e-9 || norm2(tan) < 1e-12) continue;
-                    double side = cross(tan, v) / (len * norm(tan));
+                    if (len < 1e-9) continue;
+                    double side = cross(tan, v) / (len * tan_len);
                     // y points down: a negative cross product is on the left.
                     // The parameter q is looked up once a side is chosen.
                     FeaturePoint pt{fp, f, 0.0};

@@ -13,16 +13,19 @@
 namespace satinflow {
 
 // The parameter q of every traced boundary pixel on its curve, by crop index
-// (a sorted list: boundary pixels are few next to the crop's).
+// (a hash table: boundary pixels are few next to the crop's).
 class BoundaryParameters {
 public:
-    // Takes (crop index, q) in contour order; a pixel traced twice keeps its
-    // last entry, as the curve ID array does.
+    // Takes (crop index >= 0, q) in contour order; a pixel traced twice keeps
+    // its last entry, as the curve ID array does.
     explicit BoundaryParameters(std::vector<std::pair<int32_t, double>> entries);
+    // 0 for an index without an entry.
     double at(int32_t index) const;
 
 private:
-    std::vector<std::pair<int32_t, double>> sorted_;
+    std::vector<int32_t> index_;  // per slot: the crop index, -1 when empty
+    std::vector<double> q_;       // per slot: its q
+    int bits_ = 1;                // 2^bits_ slots
 };
 
 // Needs shape.feature, curves, boundary_curves and contours; fills

@@ -1,5 +1,9 @@
 #include "skeleton/medial_axis.hpp"
 
+#include <algorithm>
+
+#include "raster/runs.hpp"
+
 namespace satinflow {
 
 Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
@@ -20,11 +24,29 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
         if (c >= 0 && sx) out.data[x] = 1;
         if (c <= 0 && sy) out.data[y] = 1;
     };
+    // Only pairs with a shape pixel can mark one, so each row visits the
+    // pairs around its shape runs (east neighbours) and the columns where it
+    // or the row below holds shape (south neighbours); long stretches of
+    // background are skipped eight pixels at a time. A pair whose pixels
+    // share their feature point marks nothing and is passed over at once.
+    const int32_t* ft = feature.data();
     for (int r = 0; r < h; ++r) {
-        for (int col = 0; col < w; ++col) {
-            const int i = r * w + col;
-            if (col + 1 < w) compare(i, i + 1);
-            if (r + 1 < h) compare(i, i + w);
+        const uint8_t* row = shape.data.data() + size_t(r) * w;
+        const int i0 = r * w;
+        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x, w, true)) {
+            const int end = next_pixel(row, x, w, false);  // one past the run
+            for (int i = i0 + (x > 0 ? x - 1 : x), i_end = i0 + std::min(end, w - 1); i < i_end; ++i)
+                if (ft[i] != ft[i + 1]) compare(i, i + 1);
+            x = end;
+        }
+        if (r + 1 >= h) continue;
+        const uint8_t* below = row + w;
+        for (int x = next_pixel_either(row, below, 0, w, true); x < w;
+             x = next_pixel_either(row, below, x, w, true)) {
+            const int end = next_pixel_either(row, below, x, w, false);
+            for (int i = i0 + x, i_end = i0 + end; i < i_end; ++i)
+                if (ft[i] != ft[i + w]) compare(i, i + w);
+            x = end;
         }
     }
     return out;

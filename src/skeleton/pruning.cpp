@@ -59,7 +59,7 @@ void remove_branch(Mask& skel, const SkeletonChain& c, const SkeletonNode& junct
 }  // namespace
 
 PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, double s,
-                          GraphWorkspace* workspace) {
+                          GraphWorkspace* workspace, SkeletonGraph* graph) {
     PruneStats st;
     const int w = skel.width;
     GraphWorkspace local;
@@ -95,7 +95,10 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
             }
         }
         ++st.sweeps;
-        if (removed == 0) break;
+        if (removed == 0) {
+            if (graph) *graph = std::move(g);
+            break;
+        }
         st.branches_removed += removed;
         thin_to_one_pixel(skel, std::move(touched));
     }
@@ -103,11 +106,12 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
 }
 
 PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, double s,
-                             GraphWorkspace* workspace) {
+                             GraphWorkspace* workspace, SkeletonGraph* graph) {
     PruneStats st;
     st.sweeps = 1;
     GraphWorkspace local;
-    SkeletonGraph g = build_skeleton_graph(skel, workspace ? workspace : &local);
+    GraphWorkspace* ws = workspace ? workspace : &local;
+    SkeletonGraph g = graph ? std::move(*graph) : build_skeleton_graph(skel, ws);
     std::vector<std::vector<EndBranch>> branches(g.nodes.size());
     for (auto& c : g.chains)
         if (const auto eb = end_branch(g, c, distance2, skel.width, s)) branches[eb->junction].push_back(*eb);
@@ -126,7 +130,12 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
             ++st.branches_removed;
         }
     }
-    if (st.branches_removed > 0) thin_to_one_pixel(skel, std::move(touched));
+    if (st.branches_removed > 0) {
+        thin_to_one_pixel(skel, std::move(touched));
+        if (graph) *graph = build_skeleton_graph(skel, ws);
+    } else if (graph) {
+        *graph = std::move(g);
+    }
     return st;
 }
 

@@ -4,6 +4,7 @@
 
 #include "contour/fit.hpp"
 #include "contour/trace.hpp"
+#include "raster/runs.hpp"
 #include "satinflow/skeleton.hpp"
 #include "skeleton/feature_transform.hpp"
 #include "skeleton/mapping.hpp"
@@ -43,6 +44,15 @@ private:
 };
 
 Pixel shift(Pixel p, Pixel o) { return {p.x + o.x, p.y + o.y}; }
+
+// The set pixels of m in raster order, shifted by `origin`.
+void append_pixels(const Mask& m, Pixel origin, std::vector<Pixel>& out) {
+    for (int y = 0; y < m.height; ++y) {
+        const uint8_t* row = m.data.data() + size_t(y) * m.width;
+        for (int x = next_pixel(row, 0, m.width, true); x < m.width; x = next_pixel(row, x + 1, m.width, true))
+            out.push_back({x + origin.x, y + origin.y});
+    }
+}
 
 // Components of the skeleton from its graph (nodes joined by chains, each
 // pure loop a component of its own), and cycles from the Euler number of the
@@ -125,8 +135,7 @@ void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int3
 
 // The pruned skeleton's graph and pixels, in working-image coordinates, and
 // the end and branch point counts.
-void store_skeleton(ShapeSkeleton& s, const Mask& skel, GraphWorkspace& workspace) {
-    SkeletonGraph g = build_skeleton_graph(skel, &workspace);
+void store_skeleton(ShapeSkeleton& s, const Mask& skel, SkeletonGraph g) {
     for (auto& n : g.nodes) {
         for (auto& p : n.pixels) p = shift(p, s.origin);
         n.position = n.position + s.origin.vec();
@@ -135,9 +144,7 @@ void store_skeleton(ShapeSkeleton& s, const Mask& skel, GraphWorkspace& workspac
         for (auto& p : c.pixels) p = shift(p, s.origin);
     s.nodes = std::move(g.nodes);
     s.chains = std::move(g.chains);
-    for (int y = 0; y < skel.height; ++y)
-        for (int x = 0; x < skel.width; ++x)
-            if (skel.at(x, y)) s.skeleton_pixels.push_back({x + s.origin.x, y + s.origin.y});
+    append_pixels(skel, s.origin, s.skeleton_pixels);
     for (auto& n : s.nodes) {
         if (n.chains.empty()) continue;
         if (n.kind == NodeKind::end) ++s.end_points;
@@ -170,28 +177,33 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
 
     // 3. Integer medial axis with the boundary-ID rule.
     Mask ima = integer_medial_axis(crop, s.feature, curve_of);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            if (ima.at(x, y)) s.medial_axis.push_back({x + origin.x, y + origin.y});
+    append_pixels(ima, origin, s.medial_axis);
     s.times.medial_axis_ms = clock.lap();
 
-    // Thin skeleton with the shape's topology.
+    // Thin skeleton with the shape's topology. (Crop-sized rasters are let
+    // go as soon as they are done with, which keeps the peak memory down.)
     Mask skel = thin_skeleton(crop, ima, d2, s.holes);
+    ima = Mask();
     s.times.thinning_ms = clock.lap();
 
     // 4-5. Graph and pruning.
-    GraphWorkspace graph_workspace;
-    prune_branches(skel, d2, o.s, &graph_workspace);
-    if (o.square_end_s > 0) prune_square_ends(skel, d2, o.square_end_s, &graph_workspace);
-    store_skeleton(s, skel, graph_workspace);
+    {
+        GraphWorkspace graph_workspace;
+        SkeletonGraph graph;
+        prune_branches(skel, d2, o.s, &graph_workspace, &graph);
+        if (o.square_end_s > 0) prune_square_ends(skel, d2, o.square_end_s, &graph_workspace, &graph);
+        store_skeleton(s, skel, std::move(graph));
+    }
     count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();
     s.reconstruction_error = reconstruction_error(crop, skel, d2);
+    skel = Mask();
     s.times.pruning_ms = clock.lap();
 
     // 6. Vectorization.
     RadiusField radius{&d2, origin, w};
     s.curves = vectorize_chains(s.chains, radius, o.vector_T > 0 ? o.vector_T : o.T);
+    std::vector<int32_t>().swap(d2);
     s.times.vectorization_ms = clock.lap();
 
     // 8. Boundary-skeleton mapping.

@@ -1,9 +1,11 @@
 #include "skeleton/thinning.hpp"
 
+#include "raster/runs.hpp"
 #include "skeleton/axis_topology.hpp"
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <numeric>
 #include <utility>
 
@@ -65,15 +67,45 @@ constexpr std::array<uint8_t, 256> kCount = make_count_table();
 
 inline int popcount8(uint8_t c) { return kCount[c]; }
 
+// The neighbourhood code of the pixel at p in a raster of width w, p not on
+// the raster's edge.
+inline uint8_t interior_code(const uint8_t* p, int w) {
+    return uint8_t((p[1] != 0) | (p[1 - w] != 0) << 1 | (p[-w] != 0) << 2 | (p[-1 - w] != 0) << 3 |
+                   (p[-1] != 0) << 4 | (p[w - 1] != 0) << 5 | (p[w] != 0) << 6 | (p[w + 1] != 0) << 7);
+}
+
+// Whether no pixel on the raster's edge is set.
+bool set_pixels_off_edge(const Mask& m) {
+    const int w = m.width, h = m.height;
+    if (w < 3 || h < 3) return false;
+    const uint8_t* first = m.data.data();
+    const uint8_t* last = first + size_t(h - 1) * w;
+    if (next_pixel(first, 0, w, true) < w || next_pixel(last, 0, w, true) < w) return false;
+    for (int y = 1; y + 1 < h; ++y)
+        if (first[size_t(y) * w] || first[size_t(y) * w + w - 1]) return false;
+    return true;
+}
+
+// Whether every pixel of m is 0 or 1 (eight at a time).
+bool zeros_and_ones(const Mask& m) {
+    const uint8_t* p = m.data.data();
+    const size_t n = m.data.size();
+    size_t i = 0;
+    uint64_t high = 0;
+    for (; i + 8 <= n; i += 8) {
+        uint64_t v;
+        std::memcpy(&v, p + i, 8);
+        high |= v & 0xfefefefefefefefeull;
+    }
+    for (; i < n; ++i) high |= p[i] & 0xfe;
+    return high == 0;
+}
+
 }  // namespace
 
 uint8_t neighbourhood(const Mask& m, int x, int y) {
-    if (x > 0 && y > 0 && x + 1 < m.width && y + 1 < m.height) {
-        const uint8_t* p = m.data.data() + size_t(y) * m.width + x;
-        const int w = m.width;
-        return uint8_t((p[1] != 0) | (p[1 - w] != 0) << 1 | (p[-w] != 0) << 2 | (p[-1 - w] != 0) << 3 |
-                       (p[-1] != 0) << 4 | (p[w - 1] != 0) << 5 | (p[w] != 0) << 6 | (p[w + 1] != 0) << 7);
-    }
+    if (x > 0 && y > 0 && x + 1 < m.width && y + 1 < m.height)
+        return interior_code(m.data.data() + size_t(y) * m.width + x, m.width);
     uint8_t c = 0;
     for (int k = 0; k < 8; ++k)
         if (m.get(x + kDx[k], y + kDy[k])) c |= uint8_t(1u << k);
@@ -85,8 +117,11 @@ int neighbour_count(uint8_t code) { return kCount[code]; }
 
 void thin_to_one_pixel(Mask& k) {
     std::vector<int32_t> all;
-    for (int i = 0; i < k.width * k.height; ++i)
-        if (k.data[i]) all.push_back(i);
+    for (int y = 0; y < k.height; ++y) {
+        const uint8_t* row = k.data.data() + size_t(y) * k.width;
+        for (int x = next_pixel(row, 0, k.width, true); x < k.width; x = next_pixel(row, x + 1, k.width, true))
+            all.push_back(y * k.width + x);
+    }
     thin_to_one_pixel(k, std::move(all));
 }
 
@@ -97,40 +132,71 @@ void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) {
     // at a time, so a two-pixel-wide line loses one side and not its end.
     // Only the given pixels are looked at, and the neighbours of removed
     // ones in the next round.
-    std::sort(live.begin(), live.end());
+    if (!std::is_sorted(live.begin(), live.end())) std::sort(live.begin(), live.end());
     live.erase(std::unique(live.begin(), live.end()), live.end());
     const int side[4] = {2, 6, 0, 4};  // N, S, E, W neighbour bits
+    // With no set pixel on the raster's edge (a crop's margin makes sure of
+    // it), neighbours are plain index offsets.
+    const bool interior = set_pixels_off_edge(k);
+    const int off[8] = {1, 1 - w, -w, -1 - w, -1, w - 1, w, w + 1};
+    auto code_of = [&](int32_t i) {
+        return interior ? interior_code(k.data.data() + i, w) : neighbourhood(k, i % w, i / w);
+    };
+    // A pixel turned down in pass p is turned down there again as long as
+    // its neighbourhood stays the same, so it is not looked at again until a
+    // neighbour goes: bit 1 << (p + 1) of its byte records that (the mask's
+    // set pixels are 1, and only nonzero counts for neighbourhoods). Masks
+    // with other values, and a few pixels to look at (not worth the check of
+    // the whole mask), go without the marks.
+    const bool marks = live.size() >= k.data.size() / 256 && zeros_and_ones(k);
     std::vector<int32_t> woken;
+    auto wake = [&](int32_t j) {
+        woken.push_back(j);
+        if (marks) k.data[j] = 1;
+    };
     bool changed = true;
     while (changed) {
         changed = false;
         woken.clear();
         for (int pass = 0; pass < 4; ++pass) {
+            const uint8_t turned_down = uint8_t(2u << pass);
             for (auto i : live) {
-                if (!k.data[i]) continue;
-                int x = i % w, y = i / w;
-                uint8_t c = neighbourhood(k, x, y);
-                if (c & (1u << side[pass])) continue;
-                if (popcount8(c) < 2 || !kSimple[c]) continue;
+                if (!k.data[i] || (k.data[i] & turned_down)) continue;
+                const uint8_t c = code_of(i);
+                if ((c & (1u << side[pass])) || popcount8(c) < 2 || !kSimple[c]) {
+                    if (marks) k.data[i] |= turned_down;
+                    continue;
+                }
                 k.data[i] = 0;
                 changed = true;
+                if (interior) {
+                    for (int d = 0; d < 8; ++d)
+                        if (k.data[i + off[d]]) wake(i + off[d]);
+                    continue;
+                }
+                const int x = i % w, y = i / w;
                 for (int d = 0; d < 8; ++d) {
                     int nx = x + kDx[d], ny = y + kDy[d];
-                    if (nx >= 0 && ny >= 0 && nx < w && ny < h && k.data[size_t(ny) * w + nx])
-                        woken.push_back(ny * w + nx);
+                    if (nx >= 0 && ny >= 0 && nx < w && ny < h && k.data[size_t(ny) * w + nx]) wake(ny * w + nx);
                 }
             }
         }
         if (changed) {
+            // The survivors stay sorted; the woken pixels are merged in.
             size_t n = 0;
             for (auto i : live)
                 if (k.data[i]) live[n++] = i;
             live.resize(n);
+            std::sort(woken.begin(), woken.end());
+            woken.erase(std::unique(woken.begin(), woken.end()), woken.end());
+            const size_t mid = live.size();
             live.insert(live.end(), woken.begin(), woken.end());
-            std::sort(live.begin(), live.end());
+            std::inplace_merge(live.begin(), live.begin() + long(mid), live.end());
             live.erase(std::unique(live.begin(), live.end()), live.end());
         }
     }
+    if (marks)
+        for (auto i : live) k.data[i] = k.data[i] ? 1 : 0;
 }
 
 Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,

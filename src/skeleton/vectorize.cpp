@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "geometry/bezier_nearest.hpp"
 #include "geometry/curve_fit.hpp"
@@ -11,6 +12,7 @@ namespace satinflow {
 std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& chains,
                                             const RadiusField& radius, double T) {
     std::vector<SkeletonCurve> out;
+    std::vector<double> nearest;  // the nearest-point parameters of a curve's inner pixels
     for (const auto& chain : chains) {
         const int n = int(chain.pixels.size());
         if (n < 2) continue;
@@ -30,18 +32,19 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
         } else {
             stack.push_back({0, n - 1});
         }
-        std::vector<Vec2> pts;
         while (!stack.empty()) {
             auto [a, b] = stack.back();
             stack.pop_back();
-            pts.assign(loop_pts.begin() + a, loop_pts.begin() + b + 1);
+            const std::span<const Vec2> pts(loop_pts.data() + a, size_t(b - a + 1));
             FittedCurve f = fit_points(pts, false, T);
             const Bezier& c = f.bezier;
             if (b - a >= 4) {
-                // Eq. 3.6: the tolerance at a pixel is min(T, its radius).
-                Violation v = worst_violation(f, pts, [&](size_t i) {
-                    return std::min(T, std::max(1.0, radius.at(chain.pixels[(a + i) % n])));
-                });
+                // Eq. 3.6: the tolerance at a pixel is min(T, its radius)
+                // (at least one pixel), never below min(T, 1).
+                Violation v = worst_violation(
+                    f, pts,
+                    [&](size_t i) { return std::min(T, std::max(1.0, radius.at(chain.pixels[(a + i) % n]))); },
+                    false, std::min(T, 1.0));
                 if (v.index > 0) {
                     stack.push_back({a + v.index, b});
                     stack.push_back({a, a + v.index});
@@ -53,10 +56,16 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
             sc.chain = chain.id;
             sc.bezier = c;
             sc.first = a;
+            sc.t.reserve(pts.size());
+            sc.radius.reserve(pts.size());
             // A pixel's t is its nearest-point parameter, kept nondecreasing
             // along the chain (pixel staircases can step back a little).
+            const size_t inner = pts.size() >= 2 ? pts.size() - 2 : 0;
+            nearest.resize(inner);
+            if (inner > 0)
+                nearest_parameters_near(c, pts.subspan(1, inner), std::span(f.t).subspan(1, inner), nearest);
             for (int i = 0; i < int(pts.size()); ++i) {
-                double t = i == 0 ? 0.0 : i + 1 == int(pts.size()) ? 1.0 : nearest_point_near(c, pts[i], f.t[i]).t;
+                double t = i == 0 ? 0.0 : i + 1 == int(pts.size()) ? 1.0 : nearest[size_t(i - 1)];
                 if (i > 0) t = std::max(t, sc.t.back());
                 sc.t.push_back(t);
                 sc.radius.push_back(radius.at(chain.pixels[(a + i) % n]));
