@@ -72,6 +72,10 @@ SvgInfo svg_info(const std::string& bytes, const SvgOptions& options = {});
 // over 4 million pixels from it (Cairo's coordinates would overflow).
 RenderedSvg render_svg(const std::string& bytes, double px_per_mm, const SvgOptions& options = {});
 
+// A file's bytes, the size limit checked before it is read (InputError
+// when it cannot be opened or read or is over max_bytes).
+std::string read_svg_file(const std::string& path, const SvgOptions& options = {});
+
 // render_svg of a file's bytes; the size limit is checked before the file is
 // read. The file's path is not given to librsvg.
 RenderedSvg render_svg_file(const std::string& path, double px_per_mm, const SvgOptions& options = {});

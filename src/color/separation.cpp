@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "color/palette.hpp"
+#include "raster/foreground.hpp"
 #include "raster/resample.hpp"
 
 namespace satinflow {
@@ -12,14 +13,6 @@ namespace {
 
 constexpr int flat_step = 16;      // largest channel difference between flat neighbours (8-bit)
 constexpr int edge_reach = 2;      // how far an edge pixel looks for flat colours
-
-bool alpha_varies(const Image& im) {
-    if (!im.has_alpha()) return false;
-    const int c = im.channels;
-    for (size_t i = c - 1; i < im.samples.size(); i += c)
-        if (im.samples[i] != im.samples[c - 1]) return true;
-    return false;
-}
 
 ColorRaster to_raster(const Image& im, bool use_alpha) {
     ColorRaster r;

@@ -405,7 +405,7 @@ RenderedSvg render_svg(const std::string& bytes, double px_per_mm, const SvgOpti
     return out;
 }
 
-RenderedSvg render_svg_file(const std::string& path, double px_per_mm, const SvgOptions& options) {
+std::string read_svg_file(const std::string& path, const SvgOptions& options) {
     struct FileCloser {
         void operator()(std::FILE* f) const { std::fclose(f); }
     };
@@ -439,7 +439,11 @@ RenderedSvg render_svg_file(const std::string& path, double px_per_mm, const Svg
             break;
         }
     }
-    return render_svg(bytes, px_per_mm, options);
+    return bytes;
+}
+
+RenderedSvg render_svg_file(const std::string& path, double px_per_mm, const SvgOptions& options) {
+    return render_svg(read_svg_file(path, options), px_per_mm, options);
 }
 
 }  // namespace satinflow

@@ -10,6 +10,7 @@
 #include "io/svg_writer.hpp"
 #include "pipeline/working_layers.hpp"
 #include "raster/image_io.hpp"
+#include "raster/resample.hpp"
 #include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/svg.hpp"
@@ -49,11 +50,7 @@ Layered skeletonize_layers(const Image& image, const DigitizeOptions& o) {
     r.image_width = image.width;
     r.image_height = image.height;
     r.scale = po.scale;
-    if (!(po.scale > 0) || po.scale > 64) throw InputError("--scale must be in (0, 64]");
-    const double working_pixels = double(image.width) * po.scale * double(image.height) * po.scale;
-    if (working_pixels > double(po.load.max_pixels))
-        throw InputError("working image of " + std::to_string(uint64_t(working_pixels)) + " pixels is over the limit of " +
-                         std::to_string(po.load.max_pixels) + " (--max-pixels)");
+    check_working_size(image.width, image.height, po.scale, po.load.max_pixels);
 
     auto t = std::chrono::steady_clock::now();
     WorkingLayers w = working_layers(image, o);
@@ -145,31 +142,20 @@ std::string file_head(const std::string& path, size_t n) {
     return head;
 }
 
-std::string read_svg_file(const std::string& path, const SvgOptions& so) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot open " + path);
-    std::string bytes;
-    char buf[1 << 16];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-        bytes.append(buf, size_t(in.gcount()));
-        if (bytes.size() > so.max_bytes)
-            throw InputError("SVG: " + path + " is over the limit of " + std::to_string(so.max_bytes) + " bytes");
-    }
-    return bytes;
-}
-
 // An SVG document rendered at the working resolution: px_per_mm pixels a
 // millimetre of the document, or, with a width or height asked for, so
 // that the drawing has that size at px_per_mm.
 Image render_document(const std::string& path, DigitizeOptions& o) {
     SvgOptions so;
     so.max_pixels = o.pipeline.load.max_pixels;
-    std::string bytes = read_svg_file(path, so);
-    const SvgInfo info = svg_info(bytes, so);
-    if (info.empty) throw InputError("SVG: nothing is drawn");
+    const std::string bytes = read_svg_file(path, so);
     double ppm = o.px_per_mm * o.pipeline.scale;
-    if (o.width_mm > 0) ppm *= o.width_mm / info.ink_width_mm;
-    else if (o.height_mm > 0) ppm *= o.height_mm / info.ink_height_mm;
+    if (o.width_mm > 0 || o.height_mm > 0) {
+        // The drawing's size is measured only when a size is asked for.
+        const SvgInfo info = svg_info(bytes, so);
+        if (info.empty) throw InputError("SVG: nothing is drawn");
+        ppm *= o.width_mm > 0 ? o.width_mm / info.ink_width_mm : o.height_mm / info.ink_height_mm;
+    }
     RenderedSvg r = render_svg(bytes, ppm, so);
     // Rendered at the working resolution: no resampling, and the document's
     // own millimetres give the size unless one was asked for.

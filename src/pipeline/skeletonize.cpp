@@ -27,12 +27,7 @@ SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
     r.image_width = image.width;
     r.image_height = image.height;
     r.scale = o.scale;
-    if (!(o.scale > 0) || o.scale > 64) throw InputError("--scale must be in (0, 64]");
-    const double working_pixels = double(image.width) * o.scale * double(image.height) * o.scale;
-    if (working_pixels > double(o.load.max_pixels))
-        throw InputError("working image of " + std::to_string(uint64_t(working_pixels)) +
-                         " pixels is over the limit of " + std::to_string(o.load.max_pixels) +
-                         " (--max-pixels)");
+    check_working_size(image.width, image.height, o.scale, o.load.max_pixels);
 
     auto t = std::chrono::steady_clock::now();
     Mask mask = o.scale == 1.0 ? foreground_mask(image, o.foreground)

@@ -63,6 +63,14 @@ uint64_t border_colour(const Image& image, int colour) {
     return best;
 }
 
+void check_image(const Image& image) {
+    if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
+        image.samples.size() != size_t(image.width) * image.height * image.channels)
+        throw std::invalid_argument("foreground_weight: inconsistent image");
+}
+
+}  // namespace
+
 // True when the image has an alpha channel that varies. A constant alpha
 // (typically fully opaque, as in many grey+alpha exports) says nothing about
 // the shape, so such an image is treated as if it had no alpha.
@@ -74,14 +82,6 @@ bool alpha_varies(const Image& image) {
         if (image.samples[i] != first) return true;
     return false;
 }
-
-void check_image(const Image& image) {
-    if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
-        image.samples.size() != size_t(image.width) * image.height * image.channels)
-        throw std::invalid_argument("foreground_weight: inconsistent image");
-}
-
-}  // namespace
 
 namespace {
 

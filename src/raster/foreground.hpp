@@ -14,6 +14,10 @@
 
 namespace satinflow {
 
+// Whether the image has an alpha channel that varies (a constant alpha
+// says nothing about the shape).
+bool alpha_varies(const Image& image);
+
 FloatRaster foreground_weight(const Image& image, const ForegroundOptions& options);
 // Shape = weight > 0.5.
 Mask threshold_weight(const FloatRaster& weight);

@@ -79,6 +79,14 @@ AxisTaps make_taps(int src_size, int dst_size, double scale) {
 
 }  // namespace
 
+void check_working_size(int width, int height, double scale, uint64_t max_pixels) {
+    if (!(scale > 0) || scale > 64) throw InputError("--scale must be in (0, 64]");
+    const double working_pixels = double(width) * scale * double(height) * scale;
+    if (working_pixels > double(max_pixels))
+        throw InputError("working image of " + std::to_string(uint64_t(working_pixels)) + " pixels is over the limit of " +
+                         std::to_string(max_pixels) + " (--max-pixels)");
+}
+
 FloatRaster resample(const FloatRaster& src, double scale) {
     if (!std::isfinite(scale) || scale <= 0.0)
         throw InputError("scale must be a positive finite number, got " + std::to_string(scale));

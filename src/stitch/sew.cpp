@@ -305,24 +305,27 @@ StitchPlan sew_design(const Design& d, const StitchOptions& o) {
     for (int layer = 0; layer < layers; ++layer) {
         bool layer_started = false;
         for (size_t count = 0; count < d.shapes.size(); ++count) {
-            // The unsewn shape of this layer whose stitching starts nearest.
+            // The unsewn shape of this layer next in reading order, or whose
+            // stitching starts nearest.
             int best = -1;
             double best_d = 1e300;
-            for (size_t k = 0; k < d.shapes.size(); ++k) {
-                if (done[k] || layer_of(k) != layer) continue;
-                const double dist = shapes[k].nearest_start(at);
-                if (dist < best_d) {
-                    best_d = dist;
-                    best = int(k);
+            if (reading.empty()) {
+                for (size_t k = 0; k < d.shapes.size(); ++k) {
+                    if (done[k] || layer_of(k) != layer) continue;
+                    const double dist = shapes[k].nearest_start(at);
+                    if (dist < best_d) {
+                        best_d = dist;
+                        best = int(k);
+                    }
                 }
-            }
-            if (!reading.empty())
+            } else {
                 for (int k : reading)
                     if (!done[k] && layer_of(k) == layer) {
                         best = k;
                         best_d = shapes[k].nearest_start(at);
                         break;
                     }
+            }
             if (best < 0) break;
             done[best] = 1;
             const NeedlePath best_path = sew_shape(shapes[best], at, o, ppm);
