@@ -150,7 +150,8 @@ nlohmann::json stitches_and_writers(const fs::path& png, int repeat) {
 }
 
 // Part 4: a 20-letter word at 20 mm, from the text to the DST bytes.
-nlohmann::json word_to_dst(int repeat) {
+// `threads`: 1, or 0 for all cores (the text command's default).
+nlohmann::json word_to_dst(int repeat, int threads) {
     const std::string word = "Embroiderysatinflows";  // 20 letters
     std::vector<double> ms;
     size_t stitches = 0;
@@ -160,6 +161,7 @@ nlohmann::json word_to_dst(int repeat) {
         TextOptions to;
         to.font = "Liberation Serif";
         DigitizeOptions o = one_thread();
+        o.pipeline.threads = threads;
         o.height_mm = 20;
         o.one_layer = true;
         size_lettering(to, o.height_mm, o.width_mm, text_px_per_mm);
@@ -175,6 +177,7 @@ nlohmann::json word_to_dst(int repeat) {
     }
     nlohmann::json j;
     j["part"] = "word";
+    j["threads"] = threads;
     j["input"] = word + " at 20 mm, Liberation Serif";
     j["stitches"] = stitches;
     j["ms"] = median(ms);
@@ -242,7 +245,8 @@ int main(int argc, char** argv) {
         rows.push_back(stitches_and_writers(dense, repeat));
         std::printf("%s\n", rows.back().dump().c_str());
 
-        rows.push_back(word_to_dst(repeat));
+        rows.push_back(word_to_dst(repeat, 1));
+        rows.push_back(word_to_dst(repeat, 0));
         std::printf("%s\n", rows.back().dump().c_str());
 
         std::printf("\nSegmentation and direction lines next to the skeleton (one thread, median of %d):\n", repeat);
@@ -275,8 +279,9 @@ int main(int argc, char** argv) {
         }
         for (const auto& r : rows)
             if (r["part"] == "word")
-                std::printf("\nA 20-letter word, text to DST bytes (one thread, median of %d): %s, %zu stitches, %.2f ms\n",
-                            repeat, r["input"].get<std::string>().c_str(), r["stitches"].get<size_t>(), r["ms"].get<double>());
+                std::printf("\nA 20-letter word, text to DST bytes (%s, median of %d): %s, %zu stitches, %.2f ms\n",
+                            r["threads"] == 1 ? "one thread" : "all cores", repeat,
+                            r["input"].get<std::string>().c_str(), r["stitches"].get<size_t>(), r["ms"].get<double>());
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "satinflow_design_times: %s\n", e.what());

@@ -332,9 +332,12 @@ int run_batch(const BatchOptions& o) {
     const PreviousReport previous = o.force ? PreviousReport() : PreviousReport(report_path, o.fingerprint);
 
     const int cores = std::max(1, int(std::thread::hardware_concurrency()));
-    const int workers = int(std::clamp<size_t>(o.jobs > 0 ? size_t(o.jobs) : size_t(cores), 1, inputs.size()));
+    // -j is the number of threads in all: that many files at once, each on
+    // one thread; a single file (or fewer files than threads) shares them.
+    const int threads = o.jobs > 0 ? o.jobs : cores;
+    const int workers = int(std::clamp<size_t>(size_t(threads), 1, inputs.size()));
     DigitizeOptions dopt = o.digitize;
-    if (workers > 1) dopt.pipeline.threads = 1;
+    if (workers > 1 || dopt.pipeline.threads == 0) dopt.pipeline.threads = std::max(1, threads / workers);
 
     std::vector<FileResult> results(inputs.size());
     Progress progress(::isatty(STDERR_FILENO) == 1, inputs.size());

@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
     add_design_options(bt);
     bt->get_option("--output")->required();
     bt->get_option("--json")->description("print the report as JSON on standard output instead of the table");
-    bt->add_option("-j,--jobs", bt_opt.jobs, "files at once (default: all cores)")->check(CLI::Range(1, 1024));
+    bt->add_option("-j,--jobs", bt_opt.jobs, "threads in all: that many files at once, each on one thread (default: all cores)")->check(CLI::Range(1, 1024));
     bt->add_flag("--force", bt_opt.force, "redo the files that are up to date");
 
     CheckOptions ck_opt;
