@@ -1,8 +1,8 @@
 // The handlers: every request is routed by route_for before httplib looks
 // at it (so 404 and 405 come from one table, and no path reaches the file
-// system); POST /api/digitize reads its body through a counting reader
-// (chunked and compressed bodies included), runs the job and keeps the
-// result in the store.
+// system); POST /api/digitize and POST /api/designs/<id>/sew read their
+// bodies through a counting reader (chunked and compressed bodies
+// included), run the job and keep the result in the store.
 #include "api.hpp"
 
 #include <httplib.h>
@@ -10,12 +10,15 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
 #include "api_error.hpp"
 #include "assets.hpp"
+#include "point_query.hpp"
 #include "routes.hpp"
+#include "satinflow/text.hpp"
 
 namespace satinflow::server {
 
@@ -109,7 +112,102 @@ struct Part {
     std::string name, filename, content;
 };
 
+// A query parameter as a finite number.
+double number_param(const Request& req, const char* name) {
+    if (!req.has_param(name)) throw ApiError(400, std::string("missing the query parameter \"") + name + "\"");
+    const std::string v = req.get_param_value(name);
+    double x = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(x))
+        throw ApiError(400, std::string("the query parameter \"") + name + "\" must be a finite number");
+    return x;
+}
+
+// A JSON object read whole through the counting reader; `wrong_type` is
+// the 415 message.
+nlohmann::json read_json_body(const Request& req, const Response& res, const httplib::ContentReader& reader,
+                              BodyLimit& limit, bool& body_read, const std::string& too_large,
+                              const std::string& wrong_type) {
+    std::string body;
+    body_read = reader([&](const char* data, size_t n) {
+        if (!limit.add(n)) return false;
+        body.append(data, n);
+        return true;
+    });
+    if (limit.over || res.status == 413) throw ApiError(413, too_large);
+    if (!body_read) throw ApiError(400, "malformed request body");
+    if (!is_json_type(req.get_header_value("Content-Type"))) throw ApiError(415, wrong_type);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(body);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw ApiError(400, std::string("malformed JSON: ") + e.what());
+    }
+    if (!j.is_object()) throw ApiError(400, "the JSON request is not an object");
+    return j;
+}
+
+// Runs `f`, turning what it throws into a JSON error answer (internal
+// details only on standard error, under --log).
+template <class F>
+void guarded(Response& res, bool log, F&& f) {
+    try {
+        f();
+    } catch (const ApiError& e) {
+        answer_error(res, e.status(), e.what());
+    } catch (const std::bad_alloc&) {
+        answer_error(res, 500, "out of memory");
+    } catch (const std::exception& e) {
+        if (log) std::fprintf(stderr, "satinflow: internal error: %s\n", one_line(e.what()).c_str());
+        answer_error(res, 500, "internal error");
+    }
+}
+
 }  // namespace
+
+void Api::answer_result(Response& res, JobResult result, Clock::time_point start) {
+    const std::string id = store_.put(result.kept);
+    nlohmann::json files = nlohmann::json::object();
+    for (const DesignFileKind& k : design_file_kinds)
+        files[std::string(k.key)] = "/api/designs/" + id + "/" + std::string(k.name);
+    nlohmann::json answer = {{"id", id},
+                             {"design", std::move(result.design)},
+                             {"quality", std::move(result.quality)},
+                             {"files", std::move(files)},
+                             {"warnings", result.warnings}};
+    answer["ms"] = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    answer_json(res, 200, answer);
+}
+
+std::shared_ptr<const StoredDesign> Api::kept(const std::string& id) {
+    auto design = store_.get(id);
+    if (!design)
+        throw ApiError(404, "no design " + id + " (the server keeps the latest " +
+                                std::to_string(options_.store_designs) + ")");
+    return design;
+}
+
+// A file of a kept design, or the mouse tool's answer at a point.
+void Api::answer_kept(const Route& route, const Request& req, Response& res) {
+    guarded(res, options_.log, [&] {
+        const auto design = kept(route.id);
+        if (route.kind == RouteKind::point) {
+            const Vec2 p{number_param(req, "x"), number_param(req, "y")};
+            answer_json(res, 200, point_answer(*design, p));
+            return;
+        }
+        const size_t i = size_t(design_file_index(route.file));
+        const DesignFileKind& kind = design_file_kinds[i];
+        const std::string& bytes = design->file(i);
+        const bool picture = kind.content_type.starts_with("image/");
+        res.status = 200;
+        no_cache(res);
+        res.set_header("Content-Security-Policy", "default-src 'none'; style-src 'unsafe-inline'; sandbox");
+        res.set_header("Content-Disposition", std::string(picture ? "inline" : "attachment") + "; filename=\"" +
+                                                  design->stem + std::string(kind.download_suffix) + "\"");
+        res.set_content(bytes.data(), bytes.size(), std::string(kind.content_type));
+    });
+}
 
 Api::Api(const ServerOptions& options, int workers)
     : options_(options),
@@ -131,7 +229,8 @@ void Api::install(httplib::Server& http) {
     // route; only POST /api/digitize goes on to its handler.
     http.set_pre_routing_handler([this](const Request& req, Response& res) {
         const Route route = route_for(req.path);
-        if (route.kind == RouteKind::digitize && req.method == "POST") return httplib::Server::HandlerResponse::Unhandled;
+        if ((route.kind == RouteKind::digitize || route.kind == RouteKind::sew) && req.method == "POST")
+            return httplib::Server::HandlerResponse::Unhandled;
         if (route.kind == RouteKind::none) {
             answer_error(res, 404, "no such path");
         } else if (!route.allows(req.method)) {
@@ -149,23 +248,10 @@ void Api::install(httplib::Server& http) {
         } else if (route.kind == RouteKind::health) {
             answer_json(res, 200,
                         {{"ok", true}, {"version", SATINFLOW_VERSION}, {"workers", workers_}, {"designs", store_.size()}});
+        } else if (route.kind == RouteKind::fonts) {
+            answer_json(res, 200, {{"fonts", font_families()}});
         } else {
-            const auto design = store_.get(route.id);
-            if (!design) {
-                answer_error(res, 404, "no design " + route.id + " (the server keeps the latest " +
-                                           std::to_string(options_.store_designs) + ")");
-            } else {
-                const int i = design_file_index(route.file);
-                const DesignFileKind& kind = design_file_kinds[size_t(i)];
-                const bool picture = kind.content_type.starts_with("image/");
-                res.status = 200;
-                no_cache(res);
-                res.set_header("Content-Security-Policy", "default-src 'none'; style-src 'unsafe-inline'; sandbox");
-                res.set_header("Content-Disposition", std::string(picture ? "inline" : "attachment") + "; filename=\"" +
-                                                          design->stem + std::string(kind.download_suffix) + "\"");
-                const std::string& bytes = design->files[size_t(i)];
-                res.set_content(bytes.data(), bytes.size(), std::string(kind.content_type));
-            }
+            answer_kept(route, req, res);
         }
         // A body that was never read would be taken for the next request.
         if (carries_body(req)) res.set_header("Connection", "close");
@@ -177,7 +263,7 @@ void Api::install(httplib::Server& http) {
         const auto start = Clock::now();
         BodyLimit limit{max_body};
         bool body_read = false;
-        try {
+        guarded(res, options_.log, [&] {
             JobResult result;
             if (req.is_multipart_form_data()) {
                 std::vector<Part> parts;
@@ -209,28 +295,14 @@ void Api::install(httplib::Server& http) {
                     if (p.name == "file") file = &p;
                     else set_option(options, p.name, std::string_view(p.content), false);
                 }
-                if (!file) throw ApiError(400, "missing the field \"file\" (a PNG or PNM image)");
+                if (!file) throw ApiError(400, "missing the field \"file\" (a PNG, PNM or SVG image)");
                 if (file->content.empty()) throw ApiError(400, "file: the upload is empty");
                 result = digitize_upload(file->content, file->filename, std::move(options), limits_, start);
             } else {
-                std::string body;
-                body_read = reader([&](const char* data, size_t n) {
-                    if (!limit.add(n)) return false;
-                    body.append(data, n);
-                    return true;
-                });
-                if (limit.over || res.status == 413) throw ApiError(413, too_large);
-                if (!body_read) throw ApiError(400, "malformed request body");
-                if (!is_json_type(req.get_header_value("Content-Type")))
-                    throw ApiError(415, "POST /api/digitize takes multipart/form-data (an image in the field \"file\") "
-                                        "or application/json (lettering: {\"text\": ...})");
-                nlohmann::json j;
-                try {
-                    j = nlohmann::json::parse(body);
-                } catch (const nlohmann::json::parse_error& e) {
-                    throw ApiError(400, std::string("malformed JSON: ") + e.what());
-                }
-                if (!j.is_object()) throw ApiError(400, "the JSON request is not an object");
+                const nlohmann::json j = read_json_body(
+                    req, res, reader, limit, body_read, too_large,
+                    "POST /api/digitize takes multipart/form-data (an image in the field \"file\") "
+                    "or application/json (lettering: {\"text\": ...})");
                 if (!j.contains("text") || !j["text"].is_string())
                     throw ApiError(400, "the JSON request needs \"text\" (a string; images go as multipart/form-data)");
                 RequestOptions options;
@@ -238,25 +310,23 @@ void Api::install(httplib::Server& http) {
                     if (key != "text") set_option(options, key, value, true);
                 result = digitize_text(j["text"].get<std::string>(), std::move(options), limits_, start);
             }
-            const std::string id = store_.put(result.files);
-            nlohmann::json files = nlohmann::json::object();
-            for (const DesignFileKind& k : design_file_kinds)
-                files[std::string(k.key)] = "/api/designs/" + id + "/" + std::string(k.name);
-            nlohmann::json answer = {{"id", id},
-                                     {"design", std::move(result.design)},
-                                     {"quality", std::move(result.quality)},
-                                     {"files", std::move(files)},
-                                     {"warnings", result.warnings}};
-            answer["ms"] = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-            answer_json(res, 200, answer);
-        } catch (const ApiError& e) {
-            answer_error(res, e.status(), e.what());
-        } catch (const std::bad_alloc&) {
-            answer_error(res, 500, "out of memory");
-        } catch (const std::exception& e) {
-            if (options_.log) std::fprintf(stderr, "satinflow: internal error: %s\n", one_line(e.what()).c_str());
-            answer_error(res, 500, "internal error");
-        }
+            answer_result(res, std::move(result), start);
+        });
+        if (!body_read) res.set_header("Connection", "close");
+    });
+
+    http.Post(R"(/api/designs/([0-9a-f]{32})/sew)", [this, max_body, too_large](const Request& req, Response& res,
+                                                                               const httplib::ContentReader& reader) {
+        const auto start = Clock::now();
+        BodyLimit limit{max_body};
+        bool body_read = false;
+        guarded(res, options_.log, [&] {
+            if (req.is_multipart_form_data()) throw ApiError(415, "POST /api/designs/<id>/sew takes application/json");
+            const nlohmann::json j = read_json_body(req, res, reader, limit, body_read, too_large,
+                                                    "POST /api/designs/<id>/sew takes application/json");
+            const auto design = kept(req.matches[1].str());
+            answer_result(res, resew(*design, j, limits_, start), start);
+        });
         if (!body_read) res.set_header("Connection", "close");
     });
 

@@ -7,10 +7,13 @@
 
 #include "design_store.hpp"
 #include "digitize_job.hpp"
+#include "routes.hpp"
 #include "server.hpp"
 
 namespace httplib {
 class Server;
+struct Request;
+struct Response;
 }
 
 namespace satinflow::server {
@@ -24,6 +27,13 @@ public:
     void install(httplib::Server& http);
 
 private:
+    // Keeps a result and answers with its JSON and the paths of its files.
+    void answer_result(httplib::Response& res, JobResult result, Clock::time_point start);
+    // A kept design (404 for an unknown id).
+    std::shared_ptr<const StoredDesign> kept(const std::string& id);
+    // GET /api/designs/<id>/<file> and /api/designs/<id>/point.
+    void answer_kept(const Route& route, const httplib::Request& req, httplib::Response& res);
+
     ServerOptions options_;
     int workers_;
     JobLimits limits_;

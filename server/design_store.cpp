@@ -12,9 +12,49 @@ int design_file_index(std::string_view name) {
     return -1;
 }
 
+namespace {
+
+template <class T>
+size_t vector_bytes(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+const ShapeQuery& KeptSkeleton::query(size_t shape) const {
+    std::lock_guard lock(mutex_);
+    if (queries_.empty()) queries_.resize(skeleton_.shapes.size());
+    auto& q = queries_.at(shape);
+    if (!q) q = std::make_unique<ShapeQuery>(skeleton_.shapes[shape]);
+    return *q;
+}
+
+size_t KeptSkeleton::bytes() const {
+    size_t n = sizeof(*this);
+    for (const ShapeSkeleton& s : skeleton_.shapes) {
+        n += sizeof(s) + s.mask.data.size() + vector_bytes(s.feature) + vector_bytes(s.medial_axis) +
+             vector_bytes(s.skeleton_pixels);
+        for (const auto& c : s.contours) n += vector_bytes(c.pixels);
+        for (const auto& c : s.chains) n += vector_bytes(c.pixels);
+        for (const auto& c : s.curves) n += sizeof(c) + vector_bytes(c.t) + vector_bytes(c.radius);
+        for (const auto& m : s.mapping) n += vector_bytes(m);
+        for (const auto& m : s.boundary_mapping) n += vector_bytes(m);
+        n += vector_bytes(s.boundary_curves) + vector_bytes(s.nodes);
+    }
+    return n;
+}
+
 size_t StoredDesign::bytes() const {
-    size_t n = stem.size();
-    for (const auto& f : files) n += f.size();
+    size_t n = sizeof(*this) + stem.size() + (skeleton ? skeleton->bytes() : 0);
+    for (const auto& f : machine_files) n += f.size();
+    const Design& d = design;
+    n += vector_bytes(d.stitches.stitches);
+    for (const ShapeDesign& s : d.shapes) {
+        n += sizeof(s) + vector_bytes(s.labels) + vector_bytes(s.boundary_curves) + vector_bytes(s.skeleton_curves) +
+             vector_bytes(s.segment_boundaries) + vector_bytes(s.direction_lines) + vector_bytes(s.nodes);
+        for (const Region& r : s.regions)
+            for (const auto& loop : r.outline) n += vector_bytes(loop);
+    }
     return n;
 }
 

@@ -1,8 +1,8 @@
 // The results of recent digitize requests, in memory, for
-// GET /api/designs/<id>/<file>: at most a number of designs and of bytes,
-// the least recently used dropped first (the newest is always kept). Ids
-// are 128 random bits in hex, so one client cannot guess another's.
-// Thread-safe.
+// GET /api/designs/<id>/<file>, the point queries of the mouse tool and
+// re-sewing with edits: at most a number of designs and of bytes, the least
+// recently used dropped first (the newest is always kept). Ids are 128
+// random bits in hex, so one client cannot guess another's. Thread-safe.
 #pragma once
 
 #include <array>
@@ -14,6 +14,12 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
+
+#include "request_options.hpp"
+#include "satinflow/design.hpp"
+#include "satinflow/pipeline.hpp"
+#include "satinflow/query.hpp"
 
 namespace satinflow::server {
 
@@ -26,7 +32,7 @@ struct DesignFileKind {
     std::string_view content_type;
 };
 
-inline constexpr std::array<DesignFileKind, 9> design_file_kinds{{
+inline constexpr std::array<DesignFileKind, 10> design_file_kinds{{
     {"dst", "design.dst", ".dst", "application/octet-stream"},
     {"pes", "design.pes", ".pes", "application/octet-stream"},
     {"jef", "design.jef", ".jef", "application/octet-stream"},
@@ -36,15 +42,48 @@ inline constexpr std::array<DesignFileKind, 9> design_file_kinds{{
     {"design_json", "design.json", ".design.json", "application/json"},
     {"design_svg", "design.svg", ".design.svg", "image/svg+xml"},
     {"preview_png", "preview.png", ".preview.png", "image/png"},
+    {"skeleton_json", "skeleton.json", ".skeleton.json", "application/json"},
 }};
+
+// The machine files, made when a design is kept (a design they cannot hold
+// is refused at once); the other files are made when first asked for.
+inline constexpr size_t machine_file_count = 4;
 
 // Index of the file called `name` in design_file_kinds, or -1.
 int design_file_index(std::string_view name);
 
+// The skeletons a design was built from, shared by the designs re-sewn
+// from it, with the point queries of each shape made when first asked for.
+class KeptSkeleton {
+public:
+    explicit KeptSkeleton(SkeletonResult skeleton) : skeleton_(std::move(skeleton)) {}
+    const SkeletonResult& result() const { return skeleton_; }
+    const ShapeQuery& query(size_t shape) const;
+    size_t bytes() const;  // about how much memory it holds
+
+private:
+    SkeletonResult skeleton_;
+    mutable std::mutex mutex_;
+    mutable std::vector<std::unique_ptr<ShapeQuery>> queries_;
+};
+
 struct StoredDesign {
-    std::string stem;  // download names are stem + suffix
-    std::array<std::string, design_file_kinds.size()> files;
+    std::string stem;    // download names are stem + suffix
+    Design design;       // sewn
+    std::shared_ptr<const KeptSkeleton> skeleton;
+    RequestOptions options;  // the stitch and preview options of its files
+    bool lettering = false;  // checked as lettering
+    std::array<std::string, machine_file_count> machine_files;  // design_file_kinds order
+
+    // The bytes of file `index` (of design_file_kinds), made on first use.
+    const std::string& file(size_t index) const;
+    // About how much memory it holds (the skeleton shared with the designs
+    // re-sewn from it counted in each), without the files made later.
     size_t bytes() const;
+
+private:
+    mutable std::mutex mutex_;
+    mutable std::array<std::unique_ptr<std::string>, design_file_kinds.size()> made_;
 };
 
 class DesignStore {

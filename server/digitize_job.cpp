@@ -1,6 +1,7 @@
 // The stages of a digitize request with the limits between them.
 #include "digitize_job.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,12 +12,12 @@
 #include "check/stitch_report.hpp"
 #include "image_size.hpp"
 #include "io/design_json.hpp"
-#include "io/design_svg.hpp"
-#include "io/inkstitch_svg.hpp"
 #include "io/machine/machine_files.hpp"
 #include "raster/image_io.hpp"
 #include "satinflow/check.hpp"
+#include "satinflow/edit.hpp"
 #include "satinflow/error.hpp"
+#include "satinflow/svg.hpp"
 
 namespace satinflow::server {
 namespace {
@@ -75,11 +76,49 @@ nlohmann::json quality_json(const QualityReport& q, const StitchReport& s) {
     return j;
 }
 
-std::string dump(const nlohmann::json& j, int indent) {
-    return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+void check_preview(const Design& d, const PreviewOptions& preview, const JobLimits& limits) {
+    const double w_mm = d.working_width / d.px_per_mm, h_mm = d.working_height / d.px_per_mm;
+    check_pixels((w_mm * preview.px_per_mm + 1) * (h_mm * preview.px_per_mm + 1), limits.max_pixels,
+                 "the preview (preview_px_per_mm)");
 }
 
-// From the decoded image on: digitize, sew, check and encode.
+// Sews the design, checks it and keeps it with its machine files.
+JobResult sew_and_keep(Design d, std::shared_ptr<const KeptSkeleton> skeleton, const std::string& stem,
+                       RequestOptions o, bool lettering, const Deadline& deadline) {
+    JobResult out;
+    try {
+        d.stitches = sew_design(d, o.stitch);
+        size_t stitches = 0;
+        for (const Stitch& s : d.stitches.stitches) stitches += s.command == StitchCommand::stitch;
+        if (stitches == 0) throw ApiError(422, "nothing to sew: every shape is too small for a stitch");
+        deadline.check("sewing");
+
+        CheckOptions check;
+        check.lettering = lettering;
+        out.quality = quality_json(check_design(d, check), measure_stitches(d.stitches, d));
+        deadline.check("the quality check");
+
+        auto kept = std::make_shared<StoredDesign>();
+        kept->stem = stem;
+        auto& f = kept->machine_files;
+        f[size_t(design_file_index("design.dst"))] = dst_bytes(d.stitches, stem);
+        f[size_t(design_file_index("design.pes"))] = pes_bytes(d.stitches, stem);
+        f[size_t(design_file_index("design.jef"))] = jef_bytes(d.stitches);
+        f[size_t(design_file_index("design.exp"))] = exp_bytes(d.stitches);
+        deadline.check("the machine files");
+        out.design = design_to_json(d);
+        kept->design = std::move(d);
+        kept->skeleton = std::move(skeleton);
+        kept->options = std::move(o);
+        kept->lettering = lettering;
+        out.kept = std::move(kept);
+    } catch (const InputError& e) {
+        throw ApiError(422, e.what());
+    }
+    return out;
+}
+
+// From the decoded image on: digitize, then sew and keep.
 JobResult finish(const Image& image, const std::string& source, const std::string& stem, RequestOptions o,
                  bool lettering, const JobLimits& limits, const Deadline& deadline) {
     const double scale = o.digitize.pipeline.scale;
@@ -98,48 +137,73 @@ JobResult finish(const Image& image, const std::string& source, const std::strin
     }
     Design& d = r.design;
     d.source = source;
+    r.skeleton.source = source;
     if (d.shapes.empty()) throw ApiError(422, "no shape found");
     const double w_mm = d.working_width / d.px_per_mm, h_mm = d.working_height / d.px_per_mm;
     if (!(std::max(w_mm, h_mm) <= limits.max_design_mm))
         throw ApiError(413, "the design would be " + mm(w_mm) + " x " + mm(h_mm) + " mm, over the server's limit of " +
                                 mm(limits.max_design_mm) + " mm a side");
-    check_pixels((w_mm * o.preview.px_per_mm + 1) * (h_mm * o.preview.px_per_mm + 1), limits.max_pixels,
-                 "the preview (preview_px_per_mm)");
+    check_preview(d, o.preview, limits);
     deadline.check("the design");
+    return sew_and_keep(std::move(d), std::make_shared<const KeptSkeleton>(std::move(r.skeleton)), stem, std::move(o),
+                        lettering, deadline);
+}
 
-    JobResult out;
-    auto files = std::make_shared<StoredDesign>();
-    files->stem = stem;
-    try {
-        d.stitches = sew_design(d, o.stitch);
-        size_t stitches = 0;
-        for (const Stitch& s : d.stitches.stitches) stitches += s.command == StitchCommand::stitch;
-        if (stitches == 0) throw ApiError(422, "nothing to sew: every shape is too small for a stitch");
-        deadline.check("sewing");
+double number_of(const nlohmann::json& j, const char* what, size_t k) {
+    if (!j.is_number()) throw ApiError(400, "edit " + std::to_string(k) + ": \"" + what + "\" must be a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) throw ApiError(400, "edit " + std::to_string(k) + ": \"" + what + "\" must be finite");
+    return v;
+}
 
-        CheckOptions check;
-        check.lettering = lettering;
-        out.quality = quality_json(check_design(d, check), measure_stitches(d.stitches, d));
-        deadline.check("the quality check");
+int index_of(const nlohmann::json& j, const char* what, size_t k) {
+    if (!j.is_number_integer() || j.get<int64_t>() < 0 || j.get<int64_t>() > 1'000'000'000)
+        throw ApiError(400, "edit " + std::to_string(k) + ": \"" + what + "\" must be a whole number >= 0");
+    return int(j.get<int64_t>());
+}
 
-        auto& f = files->files;
-        f[design_file_index("design.dst")] = dst_bytes(d.stitches, stem);
-        f[design_file_index("design.pes")] = pes_bytes(d.stitches, stem);
-        f[design_file_index("design.jef")] = jef_bytes(d.stitches);
-        f[design_file_index("design.exp")] = exp_bytes(d.stitches);
-        f[design_file_index("design.csv")] = stitch_csv(d.stitches);
-        deadline.check("the machine files");
-        f[design_file_index("design.inkstitch.svg")] = inkstitch_svg(d, o.stitch);
-        f[design_file_index("design.svg")] = design_to_svg(d);
-        out.design = design_to_json(d);
-        f[design_file_index("design.json")] = dump(out.design, 1) + "\n";
-        deadline.check("the SVG and design files");
-        f[design_file_index("preview.png")] = preview_png(d.stitches, o.preview);
-    } catch (const InputError& e) {
-        throw ApiError(422, e.what());
+constexpr size_t max_edits = 1000;
+
+std::vector<DirectionLineEdit> parse_edits(const nlohmann::json& a) {
+    if (!a.is_array()) throw ApiError(400, "\"edits\" must be an array");
+    if (a.size() > max_edits) throw ApiError(400, "more than " + std::to_string(max_edits) + " edits");
+    std::vector<DirectionLineEdit> edits;
+    for (size_t k = 0; k < a.size(); ++k) {
+        const nlohmann::json& e = a[k];
+        const std::string at = "edit " + std::to_string(k) + ": ";
+        if (!e.is_object() || !e.contains("op") || !e["op"].is_string())
+            throw ApiError(400, at + "an object with \"op\": \"set\", \"add\" or \"delete\"");
+        const std::string op = e["op"].get<std::string>();
+        DirectionLineEdit edit;
+        std::vector<std::string> keys;
+        if (op == "set") {
+            edit.op = EditOp::set;
+            keys = {"op", "shape", "line", "center", "angle_deg"};
+        } else if (op == "add") {
+            edit.op = EditOp::add;
+            keys = {"op", "shape", "center", "angle_deg"};
+        } else if (op == "delete") {
+            edit.op = EditOp::remove;
+            keys = {"op", "shape", "line"};
+        } else {
+            throw ApiError(400, at + "unknown op (set, add or delete)");
+        }
+        for (const auto& [key, value] : e.items())
+            if (std::find(keys.begin(), keys.end(), key) == keys.end())
+                throw ApiError(400, at + "\"" + key.substr(0, 40) + "\" is not a member of a \"" + op + "\" edit");
+        for (const std::string& key : keys)
+            if (!e.contains(key)) throw ApiError(400, at + "missing \"" + key + "\"");
+        edit.shape = index_of(e["shape"], "shape", k);
+        if (edit.op != EditOp::add) edit.line = index_of(e["line"], "line", k);
+        if (edit.op != EditOp::remove) {
+            const nlohmann::json& c = e["center"];
+            if (!c.is_array() || c.size() != 2) throw ApiError(400, at + "\"center\" must be [x, y]");
+            edit.center = {number_of(c[0], "center", k), number_of(c[1], "center", k)};
+            edit.angle_deg = number_of(e["angle_deg"], "angle_deg", k);
+        }
+        edits.push_back(edit);
     }
-    out.files = std::move(files);
-    return out;
+    return edits;
 }
 
 }  // namespace
@@ -151,11 +215,17 @@ JobResult digitize_upload(const std::string& bytes, const std::string& filename,
         check_pixels(double(size->width) * double(size->height), limits.max_pixels, "the image");
     Image image;
     try {
-        LoadOptions load;
-        load.max_pixels = limits.max_pixels;
-        image = decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), load);
+        o.digitize.pipeline.load.max_pixels = limits.max_pixels;
+        if (is_svg_data(std::string_view(bytes).substr(0, 4096)))
+            image = render_svg_document(bytes, o.digitize);  // the raster within max_pixels
+        else
+            image = decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), o.digitize.pipeline.load);
     } catch (const InputError& e) {
-        throw ApiError(400, std::string("file: ") + e.what());
+        const std::string why = e.what();
+        // A document or raster over a limit is a size problem, not a bad file.
+        if (why.find("over the limit") != std::string::npos)
+            throw ApiError(413, "file: " + why);
+        throw ApiError(400, "file: " + why);
     }
     deadline.check("decoding");
     const std::string base = std::filesystem::path(filename).filename().string();
@@ -197,6 +267,28 @@ JobResult digitize_text(const std::string& text, RequestOptions o, const JobLimi
     JobResult r = finish(rendered.image, "text in " + font_name, stem, std::move(o), true, limits, deadline);
     r.warnings = std::move(warnings);
     return r;
+}
+
+JobResult resew(const StoredDesign& from, const nlohmann::json& request, const JobLimits& limits,
+                Clock::time_point start) {
+    const Deadline deadline(start, limits.timeout_s);
+    if (!request.is_object()) throw ApiError(400, "the JSON request is not an object");
+    RequestOptions o = from.options;
+    std::vector<DirectionLineEdit> edits;
+    for (const auto& [key, value] : request.items()) {
+        if (key == "edits") edits = parse_edits(value);
+        else set_sewing_option(o, key, value);
+    }
+    Design d = from.design;
+    try {
+        edit_direction_lines(d, from.skeleton->result(), edits);
+    } catch (const InputError& e) {
+        throw ApiError(400, e.what());
+    }
+    check_preview(d, o.preview, limits);
+    deadline.check("the edits");
+    const std::string stem = o.name.empty() ? from.stem : o.name;
+    return sew_and_keep(std::move(d), from.skeleton, stem, std::move(o), from.lettering, deadline);
 }
 
 }  // namespace satinflow::server

@@ -35,7 +35,7 @@ struct JobLimits {
 struct JobResult {
     nlohmann::json design;   // the design file's JSON
     nlohmann::json quality;  // the check with the stitch report (satinflow check --json)
-    std::shared_ptr<StoredDesign> files;
+    std::shared_ptr<StoredDesign> kept;  // the design and its files, for the store
     std::vector<std::string> warnings;
 };
 
@@ -50,5 +50,14 @@ JobResult digitize_upload(const std::string& bytes, const std::string& filename,
 // given, checked as lettering.
 JobResult digitize_text(const std::string& text, RequestOptions options, const JobLimits& limits,
                         Clock::time_point start);
+
+// A kept design re-sewn: `request` is the JSON object of POST
+// /api/designs/<id>/sew, its "edits" (edit.hpp's edits in JSON: {"op":
+// "set"|"add"|"delete", "shape", "line", "center": [x, y], "angle_deg"})
+// applied to the direction lines, its other members stitch and preview
+// options (the kept design's own where not given). 400 for a bad edit or
+// option, 422 when nothing is left to sew.
+JobResult resew(const StoredDesign& from, const nlohmann::json& request, const JobLimits& limits,
+                Clock::time_point start);
 
 }  // namespace satinflow::server

@@ -107,11 +107,19 @@ std::string word(const Value& v, size_t max, bool spaces, const char* what) {
 
 using Setter = void (*)(RequestOptions&, const Value&);
 
+enum class Scope {
+    any,        // digitize (image or lettering)
+    lettering,  // lettering only
+    sewing,     // digitize, and re-sewing a kept design
+};
+
 struct Entry {
     const char* name;
     Setter set;
-    bool lettering_only = false;
+    Scope scope = Scope::any;
 };
+
+constexpr Scope sewing = Scope::sewing;
 
 const Entry table[] = {
     // What the size is.
@@ -145,10 +153,10 @@ const Entry table[] = {
     {"long_cut_curve", [](RequestOptions& o, const Value& v) { o.digitize.design.long_cut_curve_px = number(v, 0, 1e6); }},
     {"joint_angle", [](RequestOptions& o, const Value& v) { o.digitize.design.joint_angle_deg = number(v, 0, 180); }},
     // The stitches.
-    {"zigzag_spacing", [](RequestOptions& o, const Value& v) { o.stitch.zigzag_spacing_mm = number(v, 0.1, 5); }},
-    {"pull_compensation", [](RequestOptions& o, const Value& v) { o.stitch.pull_compensation_mm = number(v, 0, 2); }},
-    {"short_stitch_distance", [](RequestOptions& o, const Value& v) { o.stitch.short_stitch_distance_mm = number(v, 0, 5); }},
-    {"short_stitch_inset", [](RequestOptions& o, const Value& v) { o.stitch.short_stitch_inset = number(v, 0, 0.5); }},
+    {"zigzag_spacing", [](RequestOptions& o, const Value& v) { o.stitch.zigzag_spacing_mm = number(v, 0.1, 5); }, sewing},
+    {"pull_compensation", [](RequestOptions& o, const Value& v) { o.stitch.pull_compensation_mm = number(v, 0, 2); }, sewing},
+    {"short_stitch_distance", [](RequestOptions& o, const Value& v) { o.stitch.short_stitch_distance_mm = number(v, 0, 5); }, sewing},
+    {"short_stitch_inset", [](RequestOptions& o, const Value& v) { o.stitch.short_stitch_inset = number(v, 0, 0.5); }, sewing},
     {"underlay",
      [](RequestOptions& o, const Value& v) {
          const std::string u = choice(v, {"auto", "none", "center", "edge", "edge-zigzag"});
@@ -157,35 +165,39 @@ const Entry table[] = {
                              : u == "edge"        ? UnderlayChoice::edge_walk
                              : u == "edge-zigzag" ? UnderlayChoice::edge_zigzag
                                                   : UnderlayChoice::automatic;
-     }},
-    {"max_satin_width", [](RequestOptions& o, const Value& v) { o.stitch.max_satin_width_mm = number(v, 1, 50); }},
+     }, sewing},
+    {"max_satin_width", [](RequestOptions& o, const Value& v) { o.stitch.max_satin_width_mm = number(v, 1, 50); }, sewing},
     {"wide",
      [](RequestOptions& o, const Value& v) {
          o.stitch.wide = choice(v, {"split", "fill"}) == "fill" ? WideRegion::tatami_fill : WideRegion::split_satin;
-     }},
+     }, sewing},
     // The preview.
-    {"preview_px_per_mm", [](RequestOptions& o, const Value& v) { o.preview.px_per_mm = number(v, 0.5, 100); }},
-    {"preview_jumps", [](RequestOptions& o, const Value& v) { o.preview.show_jumps = flag(v); }},
-    {"preview_needle_points", [](RequestOptions& o, const Value& v) { o.preview.show_needle_points = flag(v); }},
+    {"preview_px_per_mm", [](RequestOptions& o, const Value& v) { o.preview.px_per_mm = number(v, 0.5, 100); }, sewing},
+    {"preview_jumps", [](RequestOptions& o, const Value& v) { o.preview.show_jumps = flag(v); }, sewing},
+    {"preview_needle_points", [](RequestOptions& o, const Value& v) { o.preview.show_needle_points = flag(v); }, sewing},
     // Names.
     {"name",
      [](RequestOptions& o, const Value& v) {
          o.name = word(v, 32, false, "1 to 32 letters, digits, '-' or '_'");
-     }},
+     }, sewing},
     {"font",
      [](RequestOptions& o, const Value& v) {
          o.font = word(v, 100, true, "an installed font family: 1 to 100 letters, digits, spaces, '-' or '_'");
      },
-     true},
+     Scope::lettering},
 };
 
-void set(RequestOptions& o, const Value& v, bool lettering) {
+// `request`: any for an image, lettering for text, sewing for re-sewing.
+void set(RequestOptions& o, const Value& v, Scope request) {
     std::string key(v.name);
     for (char& c : key)
         if (c == '-') c = '_';
     for (const Entry& e : table) {
         if (key != e.name) continue;
-        if (e.lettering_only && !lettering) bad(v, "only for lettering (a JSON request with \"text\")");
+        if (request == Scope::sewing && e.scope != Scope::sewing)
+            bad(v, "not a stitch or preview option: it changes the design (digitize again)");
+        if (e.scope == Scope::lettering && request != Scope::lettering)
+            bad(v, "only for lettering (a JSON request with \"text\")");
         e.set(o, v);
         return;
     }
@@ -195,11 +207,15 @@ void set(RequestOptions& o, const Value& v, bool lettering) {
 }  // namespace
 
 void set_option(RequestOptions& options, std::string_view name, std::string_view value, bool lettering) {
-    set(options, Value{name, value, nullptr}, lettering);
+    set(options, Value{name, value, nullptr}, lettering ? Scope::lettering : Scope::any);
 }
 
 void set_option(RequestOptions& options, std::string_view name, const nlohmann::json& value, bool lettering) {
-    set(options, Value{name, {}, &value}, lettering);
+    set(options, Value{name, {}, &value}, lettering ? Scope::lettering : Scope::any);
+}
+
+void set_sewing_option(RequestOptions& options, std::string_view name, const nlohmann::json& value) {
+    set(options, Value{name, {}, &value}, Scope::sewing);
 }
 
 std::vector<std::string> option_names() {

@@ -32,6 +32,10 @@ void set_option(RequestOptions& options, std::string_view name, std::string_view
 // string as the option takes (a string holding a number is taken too).
 void set_option(RequestOptions& options, std::string_view name, const nlohmann::json& value, bool lettering);
 
+// Sets a stitch, preview or name option from a JSON member, for re-sewing
+// a kept design (POST /api/designs/<id>/sew); any other option is 400.
+void set_sewing_option(RequestOptions& options, std::string_view name, const nlohmann::json& value);
+
 // The accepted option names, in the order of docs/server-api.md.
 std::vector<std::string> option_names();
 

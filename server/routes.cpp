@@ -1,5 +1,6 @@
-// The route table: "/", "/assets/<name>", "/api/health", "/api/digitize"
-// and "/api/designs/<id>/<file>".
+// The route table: "/", "/assets/<name>", "/api/health", "/api/fonts",
+// "/api/digitize", "/api/designs/<id>/<file>", "/api/designs/<id>/point"
+// and "/api/designs/<id>/sew".
 #include "routes.hpp"
 
 #include "assets.hpp"
@@ -20,12 +21,15 @@ bool is_design_id(std::string_view s) {
 bool Route::allows(std::string_view method) const {
     switch (kind) {
     case RouteKind::none: return false;
-    case RouteKind::digitize: return method == "POST";
+    case RouteKind::digitize:
+    case RouteKind::sew: return method == "POST";
     default: return method == "GET" || method == "HEAD";
     }
 }
 
-std::string Route::allow_header() const { return kind == RouteKind::digitize ? "POST" : "GET, HEAD"; }
+std::string Route::allow_header() const {
+    return kind == RouteKind::digitize || kind == RouteKind::sew ? "POST" : "GET, HEAD";
+}
 
 Route route_for(std::string_view path) {
     Route r;
@@ -36,6 +40,10 @@ Route route_for(std::string_view path) {
     }
     if (path == "/api/health") {
         r.kind = RouteKind::health;
+        return r;
+    }
+    if (path == "/api/fonts") {
+        r.kind = RouteKind::fonts;
         return r;
     }
     if (path == "/api/digitize") {
@@ -57,11 +65,18 @@ Route route_for(std::string_view path) {
         const size_t slash = rest.find('/');
         if (slash == std::string_view::npos) return r;
         const std::string_view id = rest.substr(0, slash), file = rest.substr(slash + 1);
-        if (is_design_id(id) && design_file_index(file) >= 0) {
+        if (!is_design_id(id)) return r;
+        if (design_file_index(file) >= 0) {
             r.kind = RouteKind::design_file;
-            r.id = std::string(id);
             r.file = std::string(file);
+        } else if (file == "point") {
+            r.kind = RouteKind::point;
+        } else if (file == "sew") {
+            r.kind = RouteKind::sew;
+        } else {
+            return r;
         }
+        r.id = std::string(id);
         return r;
     }
     return r;

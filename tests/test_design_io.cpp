@@ -581,7 +581,7 @@ TEST_F(DesignIo, BrokenDocuments) {
          "design file: design_options.continuity must be one of \"global\", \"tangent\""},
         {[](json& j) { j["shapes"][0]["direction_lines"][4]["kind"] = "Joint"; },
          sh + "direction_lines[4].kind must be one of \"skeleton_curve\", \"segment_boundary\", "
-              "\"joint\", \"no_skeleton\", \"region_fill\""},
+              "\"joint\", \"no_skeleton\", \"region_fill\", \"manual\""},
         {[](json& j) { j["shapes"][0]["segment_boundaries"][1]["a"]["on"] = "skeleton_curve"; },
          sh + "segment_boundaries[1].a.on must be one of \"boundary_curve\", \"segment_boundary\""},
         // Numbers out of range.

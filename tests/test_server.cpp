@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "design_store.hpp"
+#include "satinflow/geometry.hpp"
 #include "image_size.hpp"
 #include "api_error.hpp"
 #include "request_options.hpp"
@@ -546,11 +548,149 @@ TEST(ServerOptionsParsing, NamesRangesAndTypes) {
     EXPECT_FALSE(option_names().empty());
 }
 
+// Uploads B and returns the answer's JSON.
+json upload_b(httplib::Client& c) {
+    const auto r = upload(c, sample_png(), "B.png", {{"width_mm", "50"}});
+    EXPECT_TRUE(r && r->status == 200) << (r ? r->body : httplib::to_string(r.error()));
+    return r && r->status == 200 ? json::parse(r->body) : json::object();
+}
+
+httplib::Result post_json(httplib::Client& c, const std::string& path, const json& body) {
+    return c.Post(path, body.dump(), "application/json");
+}
+
+// A point of a cubic Bezier given as the design file writes it.
+satinflow::Vec2 bezier_at(const json& control_points, double t) {
+    satinflow::Bezier b;
+    for (int i = 0; i < 4; ++i) b.p[size_t(i)] = {control_points[i][0].get<double>(), control_points[i][1].get<double>()};
+    return b.eval(t);
+}
+
+TEST_F(ServerTest, PointQueryGivesTheMouseToolsPoints) {
+    auto c = client(port());
+    const json a = upload_b(*c);
+    ASSERT_TRUE(a.contains("id"));
+    const json& shape = a["design"]["shapes"][0];
+    const std::string base = "/api/designs/" + a["id"].get<std::string>() + "/point";
+    // Points inside and around the B.
+    for (const auto& [x, y] : std::vector<std::pair<double, double>>{{250, 250}, {150, 100}, {400, 300}, {10, 10}}) {
+        SCOPED_TRACE(std::to_string(x) + ", " + std::to_string(y));
+        const auto r = c->Get(base + "?x=" + std::to_string(x) + "&y=" + std::to_string(y));
+        ASSERT_TRUE(r);
+        ASSERT_EQ(r->status, 200) << r->body;
+        const json q = json::parse(r->body);
+        EXPECT_EQ(q["shape"], 0);
+        // The boundary point is on the boundary curve it names, at q, and
+        // `distance` is its distance from the query point.
+        const json& b = q["boundary"];
+        const satinflow::Vec2 on = bezier_at(shape["boundary_curves"][b["curve"].get<int>()]["control_points"],
+                                             b["q"].get<double>());
+        EXPECT_NEAR(on.x, b["point"][0].get<double>(), 1e-6);
+        EXPECT_NEAR(on.y, b["point"][1].get<double>(), 1e-6);
+        EXPECT_NEAR(std::hypot(on.x - x, on.y - y), b["distance"].get<double>(), 1e-6);
+        const json& k = q["skeleton"];
+        const satinflow::Vec2 sk = bezier_at(shape["skeleton_curves"][k["curve"].get<int>()]["control_points"],
+                                             k["t"].get<double>());
+        EXPECT_NEAR(std::hypot(sk.x - x, sk.y - y), k["distance"].get<double>(), 1e-6);
+        EXPECT_TRUE(q["chain"].is_object());
+        // At least one side maps to the boundary, on a curve of this shape.
+        EXPECT_TRUE(q["left"].is_object() || q["right"].is_object());
+        for (const char* side : {"left", "right"}) {
+            if (!q[side].is_object()) continue;
+            EXPECT_LT(q[side]["curve"].get<size_t>(), shape["boundary_curves"].size());
+        }
+    }
+    expect_error(c->Get(base + "?x=1"), 400);
+    expect_error(c->Get(base + "?x=nan&y=2"), 400);
+    expect_error(c->Get(base + "?x=1e999&y=2"), 400);
+    expect_error(c->Get("/api/designs/" + std::string(32, '0') + "/point?x=1&y=2"), 404);
+    expect_error(c->Post(base, "{}", "application/json"), 405);
+}
+
+TEST_F(ServerTest, SewWithEditsGivesANewDesign) {
+    auto c = client(port());
+    const json a = upload_b(*c);
+    ASSERT_TRUE(a.contains("id"));
+    const std::string id = a["id"];
+    const json& lines = a["design"]["shapes"][0]["direction_lines"];
+    ASSERT_GE(lines.size(), 2u);
+    const json& l0 = lines[0];
+    const double cx = (l0["a"]["x"].get<double>() + l0["b"]["x"].get<double>()) / 2,
+                 cy = (l0["a"]["y"].get<double>() + l0["b"]["y"].get<double>()) / 2;
+    const json edits = json::array({{{"op", "set"}, {"shape", 0}, {"line", 0}, {"center", {cx, cy}}, {"angle_deg", 10}},
+                                    {{"op", "delete"}, {"shape", 0}, {"line", 1}}});
+    const auto r = post_json(*c, "/api/designs/" + id + "/sew", {{"edits", edits}, {"zigzag_spacing", 0.5}});
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200) << r->body;
+    const json b = json::parse(r->body);
+    EXPECT_NE(b["id"], id);
+    const json& after = b["design"]["shapes"][0]["direction_lines"];
+    EXPECT_EQ(after.size(), lines.size() - 1);
+    EXPECT_EQ(after[0]["kind"], "manual");
+    EXPECT_EQ(after[1]["a"], lines[2]["a"]);
+    EXPECT_NE(b["quality"]["stitches"], a["quality"]["stitches"]);
+    // The files are the edited design's; the first design is still there.
+    const auto dst_a = c->Get(a["files"]["dst"].get<std::string>()), dst_b = c->Get(b["files"]["dst"].get<std::string>());
+    ASSERT_TRUE(dst_a && dst_b);
+    EXPECT_EQ(dst_a->status, 200);
+    EXPECT_EQ(dst_b->status, 200);
+    EXPECT_NE(dst_a->body, dst_b->body);
+    const json file = json::parse(c->Get(b["files"]["design_json"].get<std::string>())->body);
+    EXPECT_EQ(file["shapes"][0]["direction_lines"], after);
+    // No edits and no options: the same stitches as the first answer.
+    const auto same = post_json(*c, "/api/designs/" + id + "/sew", json::object());
+    ASSERT_TRUE(same && same->status == 200);
+    EXPECT_EQ(c->Get(json::parse(same->body)["files"]["dst"].get<std::string>())->body, dst_a->body);
+
+    const std::string sew = "/api/designs/" + id + "/sew";
+    expect_error(post_json(*c, sew, {{"T", 2}}), 400);  // changes the design
+    expect_error(post_json(*c, sew, {{"edits", {{{"op", "turn"}, {"shape", 0}}}}}), 400);
+    expect_error(post_json(*c, sew, {{"edits", {{{"op", "delete"}, {"shape", 0}, {"line", 999}}}}}), 400);
+    expect_error(post_json(*c, sew, {{"edits", {{{"op", "add"}, {"shape", 0}, {"center", {1, 1}}, {"angle_deg", 0}}}}}),
+                 400);  // outside the shape
+    expect_error(post_json(*c, sew, {{"edits", {{{"op", "delete"}, {"shape", 0}, {"line", 0}, {"x", 1}}}}}), 400);
+    expect_error(post_json(*c, sew, json::array()), 400);
+    expect_error(c->Post(sew, "{", "application/json"), 400);
+    expect_error(c->Post(sew, "{}", "text/plain"), 415);
+    expect_error(post_json(*c, "/api/designs/" + std::string(32, 'a') + "/sew", json::object()), 404);
+    expect_error(c->Get(sew), 405);
+}
+
+TEST_F(ServerTest, SkeletonFileAndFontsAndSvgUploads) {
+    auto c = client(port());
+    const json a = upload_b(*c);
+    ASSERT_TRUE(a.contains("files"));
+    const auto sk = c->Get(a["files"]["skeleton_json"].get<std::string>());
+    ASSERT_TRUE(sk && sk->status == 200);
+    const json skeleton = json::parse(sk->body);
+    EXPECT_EQ(skeleton["format"], "satinflow-skeleton");
+    ASSERT_EQ(skeleton["shapes"].size(), 1u);
+    EXPECT_EQ(skeleton["shapes"][0]["cycles"], 2);
+    EXPECT_EQ(skeleton["shapes"][0]["skeleton_curves"].size(), a["design"]["shapes"][0]["skeleton_curves"].size());
+
+    const auto f = c->Get("/api/fonts");
+    ASSERT_TRUE(f && f->status == 200);
+    const json fonts = json::parse(f->body)["fonts"];
+    EXPECT_NE(std::find(fonts.begin(), fonts.end(), "Liberation Sans"), fonts.end()) << fonts.dump();
+    EXPECT_TRUE(std::is_sorted(fonts.begin(), fonts.end()));
+
+    const std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="40mm" height="20mm" viewBox="0 0 40 20">)"
+                            R"(<rect x="2" y="2" width="36" height="6" fill="#d2232d"/>)"
+                            R"(<circle cx="20" cy="14" r="5" fill="#1e3c96"/></svg>)";
+    const auto r = upload(*c, svg, "logo.svg");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200) << r->body;
+    const json d = json::parse(r->body)["design"];
+    EXPECT_EQ(d["layers"].size(), 2u);
+    EXPECT_NEAR(d["working"]["width"].get<double>() / d["px_per_mm"].get<double>(), 40, 4);
+    expect_error(upload(*c, "<svg xmlns=\"http://www.w3.org/2000/svg\"", "broken.svg"), 400);
+}
+
 TEST(ServerDesignStore, LeastRecentlyUsedGoesFirst) {
     DesignStore store(2, 1 << 20);
     auto design = [](size_t bytes) {
         auto d = std::make_shared<StoredDesign>();
-        d->files[0] = std::string(bytes, 'x');
+        d->machine_files[0] = std::string(bytes, 'x');
         return d;
     };
     const std::string a = store.put(design(10)), b = store.put(design(10));

@@ -114,6 +114,7 @@ enum class DirectionLineKind {
     joint,             // at a sharp joint of two skeleton curves (5.4)
     no_skeleton,       // through the middle of a shape without a usable skeleton (Fig. 5.11)
     region_fill,       // added to a region that had none left (the thesis's error 4)
+    manual,            // placed or moved by hand (edit.hpp)
 };
 
 struct DirectionLine {

@@ -44,6 +44,16 @@ struct DigitizeResult {
 
 // Throws InputError for unreadable or unusable input.
 DigitizeResult digitize_image(const Image& image, const DigitizeOptions& options);
+// Recognises an SVG document by its content (svg.hpp) and renders it as
+// render_svg_document does.
 DigitizeResult digitize_file(const std::string& path, const DigitizeOptions& options);
+
+// An SVG document (its bytes) rendered at the working resolution, to be
+// digitized with `options` as it leaves them: px_per_mm pixels a millimetre
+// of the document, or, with a width or height asked for, so that the
+// drawing has that size at px_per_mm; scale becomes 1 (no resampling) and
+// px_per_mm the rendering's. The raster is at most
+// options.pipeline.load.max_pixels. Throws InputError.
+Image render_svg_document(const std::string& bytes, DigitizeOptions& options);
 
 }  // namespace satinflow

@@ -43,4 +43,8 @@ void size_lettering(TextOptions& text, double& height_mm, double& width_mm, doub
 // max_chars, invalid UTF-8, or a font that cannot be found or read.
 RenderedText render_text(const std::string& utf8, const TextOptions& options = {});
 
+// The families of the installed outline fonts (fontconfig), sorted, each
+// once; read once per process.
+std::vector<std::string> font_families();
+
 }  // namespace satinflow

@@ -42,6 +42,7 @@ const char* line_kind_name(DirectionLineKind k) {
         case DirectionLineKind::joint: return "joint";
         case DirectionLineKind::no_skeleton: return "no_skeleton";
         case DirectionLineKind::region_fill: return "region_fill";
+        case DirectionLineKind::manual: return "manual";
     }
     return "skeleton_curve";
 }
@@ -596,8 +597,8 @@ ShapeDesign read_shape(const json& j, const Where& w, size_t index, size_t layer
     }
     {
         static const char* const kinds[] = {"skeleton_curve", "segment_boundary", "joint", "no_skeleton",
-                                            "region_fill"};
-        static_assert(int(DirectionLineKind::region_fill) == 4);
+                                            "region_fill", "manual"};
+        static_assert(int(DirectionLineKind::manual) == 5);
         const Where wa(w, "direction_lines");
         const json& a = field(j, "direction_lines");
         for (size_t k = 0; k < a.size(); ++k) {

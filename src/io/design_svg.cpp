@@ -58,6 +58,7 @@ const char* line_kind_title(DirectionLineKind k) {
         case DirectionLineKind::joint: return "at a joint";
         case DirectionLineKind::no_skeleton: return "without skeleton";
         case DirectionLineKind::region_fill: return "filling a region";
+        case DirectionLineKind::manual: return "placed by hand";
     }
     return "";
 }

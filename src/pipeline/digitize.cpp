@@ -142,13 +142,11 @@ std::string file_head(const std::string& path, size_t n) {
     return head;
 }
 
-// An SVG document rendered at the working resolution: px_per_mm pixels a
-// millimetre of the document, or, with a width or height asked for, so
-// that the drawing has that size at px_per_mm.
-Image render_document(const std::string& path, DigitizeOptions& o) {
+}  // namespace
+
+Image render_svg_document(const std::string& bytes, DigitizeOptions& o) {
     SvgOptions so;
     so.max_pixels = o.pipeline.load.max_pixels;
-    const std::string bytes = read_svg_file(path, so);
     double ppm = o.px_per_mm * o.pipeline.scale;
     if (o.width_mm > 0 || o.height_mm > 0) {
         // The drawing's size is measured only when a size is asked for.
@@ -165,12 +163,17 @@ Image render_document(const std::string& path, DigitizeOptions& o) {
     return std::move(r.image);
 }
 
-}  // namespace
-
 DigitizeResult digitize_file(const std::string& path, const DigitizeOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     DigitizeOptions o = options;
-    const Image image = is_svg_data(file_head(path, 4096)) ? render_document(path, o) : load_image(path, o.pipeline.load);
+    Image image;
+    if (is_svg_data(file_head(path, 4096))) {
+        SvgOptions so;
+        so.max_pixels = o.pipeline.load.max_pixels;
+        image = render_svg_document(read_svg_file(path, so), o);
+    } else {
+        image = load_image(path, o.pipeline.load);
+    }
     const double load_ms = ms_since(t0);
     Layered layered = skeletonize_layers(image, o);
     layered.skeleton.source = path;
