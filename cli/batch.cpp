@@ -2,6 +2,8 @@
 // taking the next file from a shared counter, results kept by input index
 // (so the report never depends on timing), a progress bar on a terminal, and
 // the report: a table or JSON on standard output and DIR/batch-report.json.
+// While it runs, every finished file is appended to a journal in DIR, so a
+// batch that was killed resumes where it stopped.
 #include "batch.hpp"
 
 #include <CLI/CLI.hpp>
@@ -124,25 +126,23 @@ struct FileResult {
 class PreviousReport {
 public:
     PreviousReport() = default;
-    PreviousReport(const fs::path& path, const std::string& fingerprint) {
+    // The report at `path`, then the journal at `journal` (a batch that
+    // did not finish): its first line the options fingerprint, then one
+    // file's entry a line; a line cut short by a kill is left out.
+    PreviousReport(const fs::path& path, const fs::path& journal, const std::string& fingerprint) {
         std::ifstream in(path, std::ios::binary);
-        if (!in) return;
-        std::stringstream ss;
-        ss << in.rdbuf();
-        const json doc = json::parse(ss.str(), nullptr, false);
-        if (!doc.is_object() || !doc.contains("options") || doc["options"] != fingerprint) return;
-        if (!doc.contains("files") || !doc["files"].is_array()) return;
-        for (const json& e : doc["files"]) {
-            if (!e.is_object()) continue;
-            auto str = [&](const char* k) { return e.contains(k) && e[k].is_string(); };
-            auto count = [&](const char* k) { return e.contains(k) && e[k].is_number_integer(); };
-            if (!str("input") || !str("outputs") || !str("status") || !count("shapes") || !count("regions") ||
-                !count("stitches") || !e.contains("quality") || !e["quality"].is_object())
-                continue;
-            const std::string status = e["status"];
-            if (status != "ok" && status != "skipped") continue;
-            entries_[{e["input"].get<std::string>(), e["outputs"].get<std::string>()}] = e;
+        if (in) {
+            std::stringstream ss;
+            ss << in.rdbuf();
+            const json doc = json::parse(ss.str(), nullptr, false);
+            if (doc.is_object() && doc.contains("options") && doc["options"] == fingerprint && doc.contains("files") &&
+                doc["files"].is_array())
+                for (const json& e : doc["files"]) add(e);
         }
+        std::ifstream lines(journal, std::ios::binary);
+        std::string line;
+        if (!std::getline(lines, line) || json::parse(line, nullptr, false) != json(fingerprint)) return;
+        while (std::getline(lines, line)) add(json::parse(line, nullptr, false));
     }
 
     const json* find(const BatchInput& in) const {
@@ -151,6 +151,20 @@ public:
     }
 
 private:
+    void add(const json& e) {
+        {
+            if (!e.is_object()) return;
+            auto str = [&](const char* k) { return e.contains(k) && e[k].is_string(); };
+            auto count = [&](const char* k) { return e.contains(k) && e[k].is_number_integer(); };
+            if (!str("input") || !str("outputs") || !str("status") || !count("shapes") || !count("regions") ||
+                !count("stitches") || !e.contains("quality") || !e["quality"].is_object())
+                return;
+            const std::string status = e["status"];
+            if (status != "ok" && status != "skipped") return;
+            entries_[{e["input"].get<std::string>(), e["outputs"].get<std::string>()}] = e;
+        }
+    }
+
     std::map<std::pair<std::string, std::string>, json> entries_;
 };
 
@@ -226,6 +240,40 @@ private:
     bool on_;
     size_t total_, done_ = 0, width_ = 0;
     std::string name_;
+};
+
+// The journal of a running batch: the options fingerprint, then each
+// finished file's entry, one line each, appended with one write so a kill
+// cuts at most the last line. Removed once the report is written.
+class Journal {
+public:
+    // Starts afresh: what an earlier run finished has been read by
+    // PreviousReport, and is written again as those files are skipped.
+    Journal(const fs::path& path, const std::string& fingerprint) : path_(path) {
+        out_.open(path, std::ios::binary | std::ios::trunc);
+        if (out_) append(json(fingerprint).dump());
+    }
+
+    void finished(const json& entry) { append(entry.dump(-1, ' ', false, json::error_handler_t::replace)); }
+
+    void remove() {
+        out_.close();
+        std::error_code ec;
+        fs::remove(path_, ec);
+    }
+
+private:
+    void append(const std::string& line) {
+        std::lock_guard lock(mutex_);
+        if (!out_) return;  // a batch without a journal only loses its resumption
+        const std::string text = line + "\n";
+        out_.write(text.data(), std::streamsize(text.size()));
+        out_.flush();
+    }
+
+    fs::path path_;
+    std::ofstream out_;
+    std::mutex mutex_;
 };
 
 FileResult failure(int code, std::string message) {
@@ -329,7 +377,12 @@ int run_batch(const BatchOptions& o) {
         return int(ExitCode::io_failure);
     }
     const fs::path report_path = fs::path(o.out_dir) / batch_report_name;
-    const PreviousReport previous = o.force ? PreviousReport() : PreviousReport(report_path, o.fingerprint);
+    const fs::path journal_path = fs::path(o.out_dir) / batch_journal_name;
+    // Temporary files of a batch that was killed mid-write.
+    remove_stale_temp_files(o.out_dir);
+    const PreviousReport previous =
+        o.force ? PreviousReport() : PreviousReport(report_path, journal_path, o.fingerprint);
+    Journal journal(journal_path, o.fingerprint);
 
     const int cores = std::max(1, int(std::thread::hardware_concurrency()));
     // -j is the number of threads in all: that many files at once, each on
@@ -346,6 +399,7 @@ int run_batch(const BatchOptions& o) {
         FileResult r = run_one(inputs[i], o, dopt, previous);
         r.ms = ms_since(t0);
         if (r.status == "failed") progress.error_line("satinflow: " + inputs[i].path + ": " + r.error);
+        else journal.finished(file_json(inputs[i], r));
         results[i] = std::move(r);
         progress.finished(fs::path(inputs[i].path).filename().string());
     });
@@ -379,6 +433,7 @@ int run_batch(const BatchOptions& o) {
     const std::string text = report.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
     try {
         write_file_atomic(report_path, text);
+        journal.remove();
     } catch (const OutputError& e) {
         std::fprintf(stderr, "satinflow: %s\n", e.what());
         if (code == 0) code = int(ExitCode::io_failure);

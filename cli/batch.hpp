@@ -32,6 +32,9 @@ struct BatchOptions {
 
 // Name of the report in the output folder.
 inline constexpr const char* batch_report_name = "batch-report.json";
+// The journal of a batch that is running (or was killed): removed once the
+// report is written.
+inline constexpr const char* batch_journal_name = ".batch-journal.jsonl";
 
 // The extensions a folder's files are taken with (compared without case).
 bool is_batch_image_name(const std::string& file_name);

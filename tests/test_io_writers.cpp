@@ -3,6 +3,9 @@
 // small SkeletonResult built by hand (a 3x3 square in a 7x7 crop).
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -633,6 +636,27 @@ TEST_F(AtomicFile, UnwritableFolder) {
     EXPECT_THROW(write_file_atomic(sub / "x", "new"), OutputError);
     fs::permissions(sub, fs::perms::owner_all);
     EXPECT_EQ(read_text(sub / "x"), "old");
+}
+
+TEST_F(AtomicFile, StaleTemporaryFilesOfDeadProcessesAreRemoved) {
+    // A process that has ended: its pid names no process any more.
+    const pid_t dead = ::fork();
+    if (dead == 0) ::_exit(0);
+    ASSERT_GT(dead, 0);
+    ::waitpid(dead, nullptr, 0);
+    const std::string d = std::to_string(dead), me = std::to_string(::getpid());
+    for (const std::string& name : std::vector<std::string>{".a.dst.tmp-" + d + "-0", ".b.json.tmp-" + d + "-17",
+                                                            ".c.pes.tmp-" + me + "-3", ".d.tmp-" + d, ".e.tmp-x-1",
+                                                            "f.tmp-" + d + "-0", ".keep"})
+        std::ofstream(dir_ / name) << "x";
+    fs::create_directories(dir_ / (".g.tmp-" + d + "-1"));  // not a file
+    EXPECT_EQ(remove_stale_temp_files(dir_), 2);
+    EXPECT_FALSE(fs::exists(dir_ / (".a.dst.tmp-" + d + "-0")));
+    EXPECT_FALSE(fs::exists(dir_ / (".b.json.tmp-" + d + "-17")));
+    for (const std::string& name : std::vector<std::string>{".c.pes.tmp-" + me + "-3", ".d.tmp-" + d, ".e.tmp-x-1",
+                                                            "f.tmp-" + d + "-0", ".keep", ".g.tmp-" + d + "-1"})
+        EXPECT_TRUE(fs::exists(dir_ / name)) << name;
+    EXPECT_EQ(remove_stale_temp_files(dir_ / "missing"), 0);
 }
 
 using EnsureDirectory = TempDir;

@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -81,6 +82,43 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
         ::unlink(temp.c_str());
         fail(path, ec.message());
     }
+}
+
+namespace {
+
+// The pid in a temporary file's name ".<name>.tmp-<pid>-<counter>", or -1.
+long temp_file_pid(const std::string& file) {
+    if (file.size() < 2 || file[0] != '.') return -1;
+    const size_t tmp = file.rfind(".tmp-");
+    if (tmp == std::string::npos || tmp == 0) return -1;
+    const size_t dash = file.find('-', tmp + 5);
+    if (dash == std::string::npos || dash == tmp + 5 || dash + 1 == file.size()) return -1;
+    auto digits = [&](size_t from, size_t to) {
+        for (size_t i = from; i < to; ++i)
+            if (file[i] < '0' || file[i] > '9') return false;
+        return to - from <= 9;
+    };
+    if (!digits(tmp + 5, dash) || !digits(dash + 1, file.size())) return -1;
+    return std::stol(file.substr(tmp + 5, dash - tmp - 5));
+}
+
+}  // namespace
+
+int remove_stale_temp_files(const std::filesystem::path& dir) {
+    int removed = 0;
+    std::error_code ec;
+    std::filesystem::directory_iterator it(dir.empty() ? "." : dir, ec);
+    for (; !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+        const long pid = temp_file_pid(it->path().filename().string());
+        if (pid <= 0) continue;
+        std::error_code fe;
+        if (!it->is_regular_file(fe)) continue;
+        // Gone: no such process (a process of another user is still alive).
+        if (pid != ::getpid() && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH &&
+            std::filesystem::remove(it->path(), fe))
+            ++removed;
+    }
+    return removed;
 }
 
 void ensure_directory(const std::filesystem::path& dir) {

@@ -16,6 +16,12 @@ namespace satinflow {
 // the new file gets the default permissions (0666 minus the umask).
 void write_file_atomic(const std::filesystem::path& path, std::string_view data);
 
+// Removes the temporary files of write_file_atomic left in `dir` by
+// processes that no longer run (killed between writing and renaming);
+// those of running processes stay. Returns how many were removed; a folder
+// that cannot be read removes nothing.
+int remove_stale_temp_files(const std::filesystem::path& dir);
+
 // Creates `dir` and any missing parents. Throws OutputError when it exists as
 // something other than a directory or cannot be created. An empty path means
 // the current directory and does nothing.

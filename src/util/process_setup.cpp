@@ -3,11 +3,16 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 
 namespace satinflow {
 
 void prepare_process(char** argv) {
+    // Over a file size limit (ulimit -f) a write then fails with EFBIG and
+    // is reported as an output that cannot be written, its temporary file
+    // removed, instead of the process being killed mid-write.
+    std::signal(SIGXFSZ, SIG_IGN);
 #if !defined(__SANITIZE_ADDRESS__)
     if (!std::getenv("GLIBC_TUNABLES") && !std::getenv("SATINFLOW_NO_HUGEPAGES") &&
         ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) == 0) {

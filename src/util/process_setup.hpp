@@ -11,6 +11,8 @@
 //    program starts itself once more with it, unless the user set
 //    GLIBC_TUNABLES or SATINFLOW_NO_HUGEPAGES. If that fails it goes on.
 // Neither applies under AddressSanitizer, which has its own allocator.
+// Besides, SIGXFSZ is ignored, so that a file size limit makes a write fail
+// (and be reported) rather than kill the program.
 #pragma once
 
 namespace satinflow {
