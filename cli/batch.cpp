@@ -299,7 +299,9 @@ FileResult run_one(const BatchInput& in, const BatchOptions& o, const DigitizeOp
                 r.color_changes = r.quality["color_changes"];
             return r;
         }
-        DigitizeResult d = digitize_file(in.path, dopt);
+        DigitizeOptions timed = dopt;
+        start_time_limit(timed.pipeline);
+        DigitizeResult d = digitize_file(in.path, timed);
         const WrittenDesign w = write_design_outputs(d, in.stem, o.stitch, o.outputs, o.out_dir, {});
         r.status = "ok";
         r.shapes = w.shapes;
@@ -314,6 +316,8 @@ FileResult run_one(const BatchInput& in, const BatchOptions& o, const DigitizeOp
         return failure(int(ExitCode::bad_input), e.what());
     } catch (const OutputError& e) {
         return failure(int(ExitCode::io_failure), e.what());
+    } catch (const TimeLimitError& e) {
+        return failure(int(ExitCode::time_limit), std::string(e.what()) + " (--max-seconds)");
     } catch (const std::bad_alloc&) {
         return failure(int(ExitCode::internal), "out of memory");
     } catch (const std::exception& e) {

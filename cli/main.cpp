@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
     app.footer(
         "Exit codes: 0 success, 1 internal failure, 2 bad input or options, 3 an output could not be "
         "written, 4 (check --strict) the design has crossings, regions without direction lines or ends "
-        "off the boundary.");
+        "off the boundary, 5 an input took longer than --max-seconds.");
 
     std::string input, out_dir = ".";
     bool json = false, strict = false;
@@ -237,6 +237,9 @@ int main(int argc, char** argv) {
                    "degrees between two skeleton curves above which their joint gets a direction line")
         ->check(CLI::Range(0.0, 180.0))->capture_default_str();
     dg->add_flag("--json", json, "print the quality check as JSON on standard output");
+    dg->add_option("--max-seconds", dg_opt.pipeline.limit_s,
+                   "time limit for one input, seconds (0: none); checked between stages and shapes")
+        ->check(CLI::Range(0.0, 1e6))->capture_default_str();
     };
     auto* dg = app.add_subcommand("digitize", "segment boundaries, regions, direction lines, stitches and machine files of every shape");
     add_input(dg, input);
@@ -312,9 +315,11 @@ int main(int argc, char** argv) {
                 bt_opt.digitize = dg_opt;
                 bt_opt.stitch = st_opt;
                 bt_opt.outputs = outs;
-                bt_opt.fingerprint = options_fingerprint(*bt, {"output", "jobs", "force", "json", "threads"});
+                bt_opt.fingerprint =
+                    options_fingerprint(*bt, {"output", "jobs", "force", "json", "threads", "max-seconds"});
                 return run_batch(bt_opt);
             }
+            start_time_limit(dg_opt.pipeline);
             if (dg->parsed()) return write_design(digitize_file(input, dg_opt), fs::path(input).stem().string(), st_opt, outs, out_dir, json, {});
             // Lettering: 10 mm tall unless a size is given (--dpi: as rendered),
             // at text_px_per_mm unless --px-per-mm.
@@ -340,6 +345,9 @@ int main(int argc, char** argv) {
     } catch (const OutputError& e) {
         std::fprintf(stderr, "satinflow: %s\n", e.what());
         return int(ExitCode::io_failure);
+    } catch (const TimeLimitError& e) {
+        std::fprintf(stderr, "satinflow: %s (--max-seconds)\n", e.what());
+        return int(ExitCode::time_limit);
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "satinflow: out of memory\n");
         return int(ExitCode::internal);

@@ -40,6 +40,7 @@ std::string mm(double v) {
 class Deadline {
 public:
     Deadline(Clock::time_point start, int limit_s) : end_(start + std::chrono::seconds(limit_s)), limit_s_(limit_s) {}
+    Clock::time_point end() const { return end_; }
     void check(const char* done) const {
         if (Clock::now() > end_)
             throw ApiError(503, "digitizing took longer than the server's limit of " + std::to_string(limit_s_) +
@@ -128,12 +129,18 @@ JobResult finish(const Image& image, const std::string& source, const std::strin
                  "the working image (scale)");
     o.digitize.pipeline.threads = limits.threads;
     o.digitize.pipeline.load.max_pixels = limits.max_pixels;
+    // The pipeline stops between its shapes once the request's time is out.
+    o.digitize.pipeline.deadline = deadline.end();
+    o.digitize.pipeline.limit_s = limits.timeout_s;
 
     DigitizeResult r;
     try {
         r = digitize_image(image, o.digitize);
     } catch (const InputError& e) {
         throw ApiError(422, e.what());
+    } catch (const TimeLimitError& e) {
+        throw ApiError(503, std::string("digitizing took longer than the server's limit: ") + e.what() +
+                                " (--timeout-s)");
     }
     Design& d = r.design;
     d.source = source;

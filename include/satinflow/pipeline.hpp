@@ -1,6 +1,8 @@
 // From an image file to the skeletons of all its shapes.
 #pragma once
 
+#include <chrono>
+
 #include <string>
 #include <vector>
 
@@ -16,7 +18,19 @@ struct PipelineOptions {
     SkeletonOptions skeleton;
     double scale = 1.0;  // working resolution = input size * scale
     int threads = 0;     // 0: all cores
+    // Past this moment the work stops with TimeLimitError: checked between
+    // stages and before each shape's skeleton and design (a shape that has
+    // begun is finished). The default never comes.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    double limit_s = 0;  // the limit the deadline stands for, for the message
 };
+
+// Sets options.deadline to limit_s seconds from now (none when limit_s is 0).
+void start_time_limit(PipelineOptions& options);
+
+// Throws TimeLimitError when options.deadline has passed; `stage` names the
+// work about to begin.
+void check_deadline(const PipelineOptions& options, const char* stage);
 
 struct SkeletonResult {
     std::string source;

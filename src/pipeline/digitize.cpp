@@ -52,6 +52,7 @@ Layered skeletonize_layers(const Image& image, const DigitizeOptions& o) {
     r.scale = po.scale;
     check_working_size(image.width, image.height, po.scale, po.load.max_pixels);
 
+    check_deadline(po, "the colour layers");
     auto t = std::chrono::steady_clock::now();
     WorkingLayers w = working_layers(image, o);
     r.working_width = w.labels.width;
@@ -85,6 +86,7 @@ Layered skeletonize_layers(const Image& image, const DigitizeOptions& o) {
 
     r.shapes.resize(crops.size());
     parallel_for(crops.size(), po.threads, [&](size_t i) {
+        check_deadline(po, "a shape's skeleton");
         r.shapes[i] = skeletonize_shape(std::move(crops[i].crop.mask), crops[i].crop.origin, po.skeleton, int(i));
         r.shapes[i].layer = crops[i].layer;
     });
@@ -112,6 +114,7 @@ DigitizeResult design_all(Layered layered, const DigitizeOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<double> ms(skel.shapes.size(), 0.0);
     parallel_for(skel.shapes.size(), o.pipeline.threads, [&](size_t i) {
+        check_deadline(o.pipeline, "a shape's design");
         const auto t0 = std::chrono::steady_clock::now();
         d.shapes[i] = design_shape(skel.shapes[i], o.design, skel.scale);
         d.shapes[i].layer = skel.shapes[i].layer;

@@ -3,6 +3,8 @@
 // shapes in parallel (results in a fixed order, so output never depends on
 // the thread count).
 #include <chrono>
+#include <cstdio>
+#include <string>
 
 #include "raster/components.hpp"
 #include "raster/foreground.hpp"
@@ -20,6 +22,20 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+void start_time_limit(PipelineOptions& o) {
+    using namespace std::chrono;
+    o.deadline = steady_clock::time_point::max();
+    if (o.limit_s > 0)
+        o.deadline = steady_clock::now() + duration_cast<steady_clock::duration>(duration<double>(o.limit_s));
+}
+
+void check_deadline(const PipelineOptions& o, const char* stage) {
+    if (std::chrono::steady_clock::now() <= o.deadline) return;
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", o.limit_s);
+    throw TimeLimitError(std::string("over the time limit of ") + limit + " s; stopped before " + stage);
+}
 
 SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
     auto t0 = std::chrono::steady_clock::now();
@@ -45,6 +61,7 @@ SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
 
     r.shapes.resize(crops.size());
     parallel_for(crops.size(), o.threads, [&](size_t i) {
+        check_deadline(o, "a shape's skeleton");
         r.shapes[i] = skeletonize_shape(std::move(crops[i].mask), crops[i].origin, o.skeleton, int(i));
     });
     r.wall_ms = ms_since(t0);
