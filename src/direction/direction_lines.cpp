@@ -236,15 +236,17 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
         b.lines = std::move(survivors);
     }
 
-    // Every region gets a line: through its deepest point (far from the
-    // background and from its segment boundaries), across its skeleton.
+    // Every region gets a line: through one of its deepest points (far from
+    // the background and from its segment boundaries), across its skeleton,
+    // turned until it crosses nothing. A region where no such line exists
+    // keeps none (the thesis's error 4) rather than a crossing (error 3).
     const int w = s.mask.width, h = s.mask.height;
+    constexpr size_t fill_points = 8;  // deepest points tried, each 12 turns
     for (auto& reg : regions.regions) {
         bool has = false;
         for (const auto& l : b.lines) has = has || l.region == reg.id;
         if (has) continue;
-        Pixel deepest{-1, -1};
-        double depth = -1;
+        std::vector<std::pair<double, Pixel>> depths;  // (depth, pixel), deepest first
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 if (regions.labels[size_t(y) * w + x] != reg.id) continue;
@@ -256,34 +258,42 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
                     const double u = std::clamp(dot(p.vec() - sb.a.pos, ab) / std::max(1e-12, norm2(ab)), 0.0, 1.0);
                     d = std::min(d, distance(p.vec(), sb.a.pos + ab * u));
                 }
-                if (d > depth) {
-                    depth = d;
-                    deepest = p;
+                depths.push_back({d, p});
+            }
+        // Deepest first; among equals the first in raster order.
+        std::stable_sort(depths.begin(), depths.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        std::vector<Pixel> points;  // at least 2 px apart
+        for (const auto& [d, p] : depths) {
+            if (points.size() == fill_points) break;
+            bool near = false;
+            for (const Pixel& q : points) near = near || std::abs(q.x - p.x) + std::abs(q.y - p.y) < 2;
+            if (!near) points.push_back(p);
+        }
+        bool placed = false;
+        for (const Pixel& deepest : points) {
+            Vec2 dir = unit(view.feature_point(deepest).vec() - deepest.vec());
+            double best = 1e300;
+            for (int cid : reg.skeleton_curves) {
+                const NearestPoint np = nearest_point(s.curves[cid].bezier, deepest.vec());
+                if (np.distance2 < best) {
+                    best = np.distance2;
+                    dir = perpendicular(unit(s.curves[cid].bezier.derivative(np.t)));
                 }
             }
-        if (depth < 0) continue;
-        Vec2 dir = unit(view.feature_point(deepest).vec() - deepest.vec());
-        double best = 1e300;
-        for (int cid : reg.skeleton_curves) {
-            const NearestPoint np = nearest_point(s.curves[cid].bezier, deepest.vec());
-            if (np.distance2 < best) {
-                best = np.distance2;
-                dir = perpendicular(unit(s.curves[cid].bezier.derivative(np.t)));
+            if (norm2(dir) == 0) dir = {1, 0};
+            for (int k = 0; k < 12 && !placed; ++k) {
+                const size_t before = b.lines.size();
+                if (!b.add_through(DirectionLineKind::region_fill, deepest.vec(),
+                                   rotate(dir, k * std::numbers::pi / 12), -1, 0, reg.id))
+                    continue;
+                const DirectionLine l = b.lines.back();
+                b.lines.pop_back();
+                if (b.crosses_any(l)) continue;
+                b.lines.resize(before);
+                b.lines.push_back(l);
+                placed = true;
             }
-        }
-        if (norm2(dir) == 0) dir = {1, 0};
-        // Turn it until it crosses nothing.
-        for (int k = 0; k < 12; ++k) {
-            const size_t before = b.lines.size();
-            if (!b.add_through(DirectionLineKind::region_fill, deepest.vec(), rotate(dir, k * std::numbers::pi / 12),
-                               -1, 0, reg.id))
-                continue;
-            DirectionLine l = b.lines.back();
-            b.lines.pop_back();
-            if (k < 11 && b.crosses_any(l)) continue;
-            b.lines.resize(before);
-            b.lines.push_back(l);
-            break;
+            if (placed) break;
         }
     }
 

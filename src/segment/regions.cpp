@@ -191,6 +191,50 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
         for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = id;
         comp_area[id] += r.x1 - r.x0 + 1;
     }
+    // Parts that touch only at a corner are one region unless a cut passes
+    // there: a one-pixel diagonal stroke is one region, while the two sides
+    // of a cut (which is 8-connected) stay apart.
+    {
+        std::vector<int> parent(next);
+        for (int r = 0; r < next; ++r) parent[r] = r;
+        auto root = [&](int r) {
+            while (parent[r] != r) r = parent[r] = parent[parent[r]];
+            return r;
+        };
+        bool joined = false;
+        for (int y = 0; y + 1 < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const int32_t v = at(x, y);
+                if (v < 0) continue;
+                for (int dx : {-1, 1}) {
+                    const int nx = x + dx;
+                    if (!valid(nx, y + 1)) continue;
+                    const int32_t u = at(nx, y + 1);
+                    if (u < 0 || at(nx, y) == kCut || at(x, y + 1) == kCut) continue;
+                    const int a = root(v), b = root(u);
+                    if (a == b) continue;
+                    parent[std::max(a, b)] = std::min(a, b);  // the root stays the first in raster order
+                    joined = true;
+                }
+            }
+        if (joined) {
+            std::vector<int> id(next, -1);
+            std::vector<int64_t> area;
+            int k = 0;
+            for (int r = 0; r < next; ++r)
+                if (root(r) == r) {
+                    id[r] = k++;
+                    area.push_back(0);
+                }
+            for (int r = 0; r < next; ++r) area[id[root(r)]] += comp_area[r];
+            for (const Run& r : runs.runs) {
+                const int v = id[root(at(r.x0, r.y))];
+                for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = v;
+            }
+            next = k;
+            comp_area = std::move(area);
+        }
+    }
     // Cut pixels join a region next to them, pass by pass (a pixel deep in
     // a thick cut waits for its neighbours).
     if (next == 0) {
