@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Installs the Debian packages satinflow needs to build and test (skips what is there).
+# Installs the Debian packages satinflow needs to build and test (skips what is there);
+# with --fuzz, those of the fuzz build too.
 set -euo pipefail
 packages=(build-essential cmake pkg-config libpng-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev libfreetype-dev fonts-liberation
           python3-jsonschema inkscape libcairo2-dev libharfbuzz-dev libfontconfig-dev librsvg2-dev
-          libcpp-httplib-dev)
+          libcpp-httplib-dev chromium)
+# Node and npm for the browser tests (tests/e2e), only where node is missing.
+command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
+# --fuzz: also clang and its libFuzzer and sanitizer runtimes (scripts/fuzz.sh).
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

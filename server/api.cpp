@@ -61,6 +61,8 @@ std::string one_line(std::string_view s) {
     return out;
 }
 
+constexpr const char* json_type = "application/json; charset=utf-8";
+
 void no_cache(Response& res) {
     res.set_header("Cache-Control", "no-store");
     res.set_header("X-Content-Type-Options", "nosniff");
@@ -69,7 +71,9 @@ void no_cache(Response& res) {
 void answer_json(Response& res, int status, const nlohmann::json& j) {
     res.status = status;
     no_cache(res);
-    res.set_content(dump(j) + "\n", "application/json");
+    // With a charset httplib leaves the answer uncompressed: on loopback
+    // its brotli costs far more time than the bytes it saves.
+    res.set_content(dump(j) + "\n", json_type);
 }
 
 void answer_error(Response& res, int status, std::string_view message) {

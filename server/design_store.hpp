@@ -24,7 +24,9 @@
 namespace satinflow::server {
 
 // The files of a design, each with its key in the answer's "files", its
-// name in the URL, the ending of its download name and its content type.
+// name in the URL, the ending of its download name and its content type
+// (JSON and SVG with a charset, which keeps httplib from compressing them:
+// brotli of a large file takes longer than loopback takes to carry it).
 struct DesignFileKind {
     std::string_view key;
     std::string_view name;
@@ -38,11 +40,11 @@ inline constexpr std::array<DesignFileKind, 10> design_file_kinds{{
     {"jef", "design.jef", ".jef", "application/octet-stream"},
     {"exp", "design.exp", ".exp", "application/octet-stream"},
     {"csv", "design.csv", ".csv", "text/csv; charset=utf-8"},
-    {"inkstitch_svg", "design.inkstitch.svg", ".inkstitch.svg", "image/svg+xml"},
-    {"design_json", "design.json", ".design.json", "application/json"},
-    {"design_svg", "design.svg", ".design.svg", "image/svg+xml"},
+    {"inkstitch_svg", "design.inkstitch.svg", ".inkstitch.svg", "image/svg+xml; charset=utf-8"},
+    {"design_json", "design.json", ".design.json", "application/json; charset=utf-8"},
+    {"design_svg", "design.svg", ".design.svg", "image/svg+xml; charset=utf-8"},
     {"preview_png", "preview.png", ".preview.png", "image/png"},
-    {"skeleton_json", "skeleton.json", ".skeleton.json", "application/json"},
+    {"skeleton_json", "skeleton.json", ".skeleton.json", "application/json; charset=utf-8"},
 }};
 
 // The machine files, made when a design is kept (a design they cannot hold

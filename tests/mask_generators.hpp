@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <random>
+#include <string>
 #include <utility>
 
 #include "satinflow/image.hpp"
@@ -307,6 +308,16 @@ inline Mask gen_strips(std::mt19937& g) {
     const double d = coin(g, 0.2) ? 1.0 : unif(g, 0.1, 0.95);
     for (auto& v : m.data) v = coin(g, d);
     return m;
+}
+
+// The mask as rows of 0 and 1, for failure messages.
+inline std::string rows_of(const Mask& m) {
+    std::string out;
+    for (int y = 0; y < m.height; ++y) {
+        for (int x = 0; x < m.width; ++x) out += m.at(x, y) ? '1' : '0';
+        out += '\n';
+    }
+    return out;
 }
 
 }  // namespace satinflow::test

@@ -34,7 +34,7 @@ std::string q(const fs::path& p) {
     return s;
 }
 
-fs::path sample() { return fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png"; }
+fs::path sample() { return satinflow::test::sample_image(); }
 
 // A second, different image: an MPEG-7 silhouette when the shared data is
 // there, else the sample again.

@@ -34,6 +34,7 @@ using satinflow::ExitCode;
 using satinflow::test::CliRun;
 using satinflow::test::fresh_temp_dir;
 using satinflow::test::read_text;
+using satinflow::test::one_line;
 using satinflow::test::run_cli;
 
 namespace {
@@ -45,7 +46,7 @@ std::string q(const fs::path& p) {
     return s;
 }
 
-fs::path sample() { return fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png"; }
+fs::path sample() { return satinflow::test::sample_image(); }
 
 // Every file of a folder by name, with its bytes.
 std::map<std::string, std::string> files_of(const fs::path& dir) {
@@ -60,8 +61,6 @@ int hidden_files(const fs::path& dir) {
     for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string()[0] == '.';
     return n;
 }
-
-bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 // A DST file as the machine reads it: the 512-byte header, 3-byte records,
 // the end record last.

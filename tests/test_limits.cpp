@@ -18,6 +18,7 @@ using nlohmann::json;
 using satinflow::ExitCode;
 using satinflow::test::CliRun;
 using satinflow::test::fresh_temp_dir;
+using satinflow::test::one_line;
 using satinflow::test::run_cli;
 
 namespace {
@@ -29,9 +30,7 @@ std::string q(const fs::path& p) {
     return s;
 }
 
-fs::path sample() { return fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png"; }
-
-bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
+fs::path sample() { return satinflow::test::sample_image(); }
 
 bool empty_or_missing(const fs::path& dir) { return !fs::exists(dir) || fs::is_empty(dir); }
 

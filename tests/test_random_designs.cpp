@@ -33,15 +33,6 @@ using namespace satinflow::test;
 
 namespace {
 
-std::string rows_of(const Mask& m) {
-    std::string out;
-    for (int y = 0; y < m.height; ++y) {
-        for (int x = 0; x < m.width; ++x) out += m.at(x, y) ? '1' : '0';
-        out += '\n';
-    }
-    return out;
-}
-
 Vec2 end_point(const ShapeDesign& s, const LineEnd& e) {
     if (e.on == EndOn::boundary_curve) return s.boundary_curves.at(size_t(e.id)).bezier.eval(e.t);
     const SegmentBoundary& sb = s.segment_boundaries.at(size_t(e.id));

@@ -35,15 +35,6 @@ namespace {
 // ---------------------------------------------------------------------------
 // Running the pipeline.
 
-std::string rows_of(const Mask& m) {
-    std::string out;
-    for (int y = 0; y < m.height; ++y) {
-        for (int x = 0; x < m.width; ++x) out += m.at(x, y) ? '1' : '0';
-        out += '\n';
-    }
-    return out;
-}
-
 // Grey + alpha with alpha = the mask, not padded: shapes really touch the
 // image border. (Only for masks with both values: a constant alpha is
 // ignored.)

@@ -64,7 +64,7 @@ httplib::Result upload(httplib::Client& c, const std::string& bytes, const std::
 void expect_error(const httplib::Result& r, int status) {
     ASSERT_TRUE(r) << "no answer: " << httplib::to_string(r.error());
     EXPECT_EQ(r->status, status) << r->body;
-    EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/json; charset=utf-8");
     ASSERT_FALSE(r->body.empty());
     EXPECT_EQ(r->body.find('\n'), r->body.size() - 1) << r->body;
     const json j = json::parse(r->body, nullptr, false);
@@ -99,7 +99,7 @@ TEST_F(ServerTest, UploadGivesDesignQualityAndEveryFile) {
     const auto r = upload(*c, sample_png(), "B.png", {{"width_mm", "50"}, {"underlay", "edge"}});
     ASSERT_TRUE(r);
     ASSERT_EQ(r->status, 200) << r->body;
-    EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/json; charset=utf-8");
     const json j = json::parse(r->body);
     const std::string id = j.at("id");
     EXPECT_EQ(id.size(), design_id_length);
@@ -135,13 +135,13 @@ TEST_F(ServerTest, UploadGivesDesignQualityAndEveryFile) {
     EXPECT_EQ(png->body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_EQ(png->get_header_value("Content-Type"), "image/png");
     const auto design = c->Get(files["design_json"].get<std::string>());
-    EXPECT_EQ(design->get_header_value("Content-Type"), "application/json");
+    EXPECT_EQ(design->get_header_value("Content-Type"), "application/json; charset=utf-8");
     EXPECT_EQ(json::parse(design->body), j.at("design"));
     const auto csv = c->Get(files["csv"].get<std::string>());
     EXPECT_EQ(csv->body.rfind("index,command,role,x_mm,y_mm\n", 0), 0u);
     const auto svg = c->Get(files["inkstitch_svg"].get<std::string>());
     EXPECT_NE(svg->body.find("<svg"), std::string::npos);
-    EXPECT_EQ(svg->get_header_value("Content-Type"), "image/svg+xml");
+    EXPECT_EQ(svg->get_header_value("Content-Type"), "image/svg+xml; charset=utf-8");
 }
 
 TEST_F(ServerTest, SameUploadGivesSameFiles) {
@@ -262,19 +262,60 @@ TEST_F(ServerTest, OverTheDesignSizeIs413) {
     expect_error(upload(*c, disk_pgm(), "d.pgm", {{"scale", "64"}}), 413);
 }
 
+// Everything outside the server a page or script names: http(s) addresses
+// other than the SVG namespace (a name, never fetched).
+size_t external_references(std::string text) {
+    const std::string svg_ns = "http://www.w3.org/2000/svg";
+    for (size_t p; (p = text.find(svg_ns)) != std::string::npos;) text.erase(p, svg_ns.size());
+    return satinflow::test::count_of(text, "http://") + satinflow::test::count_of(text, "https://");
+}
+
+// The names after `prefix` up to the next quote: "/assets/x.js" in the
+// page, "./x.js" in an import.
+std::vector<std::string> referenced(const std::string& text, const std::string& prefix) {
+    std::vector<std::string> out;
+    for (size_t p = text.find(prefix); p != std::string::npos; p = text.find(prefix, p + 1)) {
+        const size_t from = p + prefix.size(), end = text.find_first_of("\"'", from);
+        if (end != std::string::npos) out.push_back(text.substr(from, end - from));
+    }
+    return out;
+}
+
 TEST_F(ServerTest, PageAndAssetsAreEmbedded) {
     auto c = client(port());
+    std::string page;
     for (const char* path : {"/", "/assets/index.html"}) {
         const auto r = c->Get(path);
         ASSERT_TRUE(r) << path;
         EXPECT_EQ(r->status, 200) << path;
         EXPECT_EQ(r->get_header_value("Content-Type"), "text/html; charset=utf-8");
-        EXPECT_NE(r->body.find("<title>satinflow</title>"), std::string::npos);
-        EXPECT_NE(r->body.find("/api/digitize"), std::string::npos);
-        // Nothing from outside the server.
-        EXPECT_EQ(r->body.find("http://"), std::string::npos);
-        EXPECT_EQ(r->body.find("https://"), std::string::npos);
+        EXPECT_NE(r->body.find("<title>satinflow"), std::string::npos);
+        EXPECT_EQ(external_references(r->body), 0u) << path;
+        page = r->body;
     }
+    // Every stylesheet and script the page names, and every module those
+    // scripts import, is served; none reaches outside the server.
+    std::vector<std::string> names = referenced(page, "/assets/");
+    ASSERT_FALSE(names.empty());
+    std::vector<std::string> seen;
+    bool api = false;
+    while (!names.empty()) {
+        const std::string name = names.back();
+        names.pop_back();
+        if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+        seen.push_back(name);
+        const auto r = c->Get("/assets/" + name);
+        ASSERT_TRUE(r) << name;
+        ASSERT_EQ(r->status, 200) << name;
+        EXPECT_EQ(external_references(r->body), 0u) << name;
+        if (name.ends_with(".js")) {
+            EXPECT_EQ(r->get_header_value("Content-Type").rfind("text/javascript", 0), 0u) << name;
+            for (const std::string& m : referenced(r->body, "from \"./")) names.push_back(m);
+        }
+        api = api || r->body.find("/api/digitize") != std::string::npos;
+    }
+    EXPECT_GE(seen.size(), 3u);
+    EXPECT_TRUE(api) << "no script posts to /api/digitize";
     const auto head = c->Head("/");
     ASSERT_TRUE(head);
     EXPECT_EQ(head->status, 200);
@@ -654,6 +695,28 @@ TEST_F(ServerTest, SewWithEditsGivesANewDesign) {
     expect_error(c->Post(sew, "{}", "text/plain"), 415);
     expect_error(post_json(*c, "/api/designs/" + std::string(32, 'a') + "/sew", json::object()), 404);
     expect_error(c->Get(sew), 405);
+}
+
+// A browser always asks for brotli; the answers come uncompressed (on
+// loopback compressing costs more time than it saves), JSON and files alike.
+TEST_F(ServerTest, AnswersAreNotCompressed) {
+    auto c = client(port());
+    c->set_default_headers({{"Accept-Encoding", "gzip, deflate, br"}});
+    c->set_decompress(false);
+    httplib::MultipartFormDataItems items{{"file", sample_png(), "B.png", "application/octet-stream"}};
+    const auto r = c->Post("/api/digitize", items);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200) << r->body.substr(0, 200);
+    EXPECT_FALSE(r->has_header("Content-Encoding")) << r->get_header_value("Content-Encoding");
+    const json a = json::parse(r->body);
+    for (const char* key : {"design_json", "skeleton_json", "design_svg", "inkstitch_svg"}) {
+        const auto f = c->Get(a["files"][key].get<std::string>());
+        ASSERT_TRUE(f && f->status == 200) << key;
+        EXPECT_FALSE(f->has_header("Content-Encoding")) << key << ": " << f->get_header_value("Content-Encoding");
+    }
+    const auto e = c->Get("/api/designs/" + std::string(32, '0') + "/design.json");
+    ASSERT_TRUE(e);
+    EXPECT_FALSE(e->has_header("Content-Encoding"));
 }
 
 TEST_F(ServerTest, SkeletonFileAndFontsAndSvgUploads) {

@@ -157,6 +157,22 @@ inline std::string read_text(const std::filesystem::path& p) {
     return ss.str();
 }
 
+// A path in single quotes for the shell.
+inline std::string shell_quote(const std::filesystem::path& p) {
+    std::string s = "'";
+    s += p.string();
+    s += '\'';
+    return s;
+}
+
+// The sample image shipped in the repository (the authors' letter B).
+inline std::filesystem::path sample_image() {
+    return std::filesystem::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+}
+
+// Exactly one line, ending with a newline (as every error message is).
+inline bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
+
 // A run of the command-line program (SATINFLOW_CLI): its exit code and what
 // it wrote on standard output and standard error.
 struct CliRun {
