@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -449,6 +451,33 @@ TEST(ServerLimits, PixelLimitIs413) {
     expect_error(upload(*c, huge, "huge.png"), 413);
     expect_error(upload(*c, "P5 100000 100000 255\n", "huge.pgm"), 413);
     EXPECT_EQ(upload(*c, disk_pgm(64), "d.pgm")->status, 200);  // 4096 pixels
+}
+
+TEST(ServerLimits, OverTheTimeIs503AndTheServerGoesOn) {
+    ServerOptions o;
+    o.port = 0;
+    o.workers = 1;
+    o.timeout_s = 1;
+    Server s(o);
+    s.start();
+    auto c = client(s.port());
+    // Noise of 1500 x 1500 pixels: tens of thousands of shapes, far more
+    // than a second's work; the pipeline stops before the next shape once
+    // the second is out.
+    std::string noise = "P5 1500 1500 255\n";
+    uint32_t v = 12345;
+    for (int i = 0; i < 1500 * 1500; ++i) {
+        v = v * 1664525u + 1013904223u;
+        noise += char((v >> 24) & 1 ? 255 : 0);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = upload(*c, noise, "noise.pgm", {{"min_area", "0"}});
+    expect_error(r, 503);
+    EXPECT_NE(r->body.find("--timeout-s"), std::string::npos) << r->body;
+    const double s_taken = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[ 503 after %.2f s ]\n", s_taken);
+    // The worker is free again: a small upload is answered.
+    EXPECT_EQ(upload(*c, disk_pgm(64), "d.pgm")->status, 200);
 }
 
 TEST(ServerLimits, StoreKeepsTheLatest) {
