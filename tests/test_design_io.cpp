@@ -779,6 +779,23 @@ TEST_F(DesignIo, FileErrors) {
 
 // Random edits of a valid document: each must give a design that is valid
 // (it writes and reads back to itself, and can be drawn) or an InputError.
+// A version nested a million arrays deep (2 MB of text) is named by its
+// kind, not written out into the message: writing it recursed once per
+// level and overflowed the stack (found by fuzz/fuzz_design_json.cpp).
+TEST_F(DesignIo, DeeplyNestedValueInMessage) {
+    const size_t depth = 1'000'000;
+    const std::string text = "{\"format\": \"satinflow-design\", \"version\": " + std::string(depth, '[') +
+                             std::string(depth, ']') + "}";
+    // Parsed without recursion; never copied here (a copy recurses too).
+    const json j = json::parse(text);
+    EXPECT_EQ(error_of(j), "design file: version [...] is not supported (this satinflow reads version 2)");
+    const json object = {{"format", "satinflow-design"}, {"version", {{"v", 2}}}};
+    EXPECT_EQ(error_of(object), "design file: version {...} is not supported (this satinflow reads version 2)");
+    const fs::path p = dir_ / "deep.json";
+    std::ofstream(p) << text;
+    EXPECT_EQ(file_error_of(p), "design file: version [...] is not supported (this satinflow reads version 2)");
+}
+
 TEST_F(DesignIo, RandomMutations) {
     const json good = design_to_json(make_design());
     std::vector<json::json_pointer> pointers;

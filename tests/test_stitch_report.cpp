@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -319,6 +320,27 @@ TEST(StitchReport, RefusesBrokenInput) {
     EXPECT_THROW(measure_stitches(p, rect_design()), InputError);
     p.stitches[3].at.x = 1e12;
     EXPECT_THROW(measure_stitches(p, rect_design()), InputError);
+}
+
+// Crops where a design file may put them: near the end of an int (the box's
+// end overflowed), or far apart (the mask over their box asked for 10^18
+// bytes). Both are refused; found by fuzz/fuzz_design_json.cpp.
+TEST(StitchReport, RefusesShapesBeyondTheMaskLimits) {
+    Design d = rect_design();
+    d.shapes[0].origin.x = std::numeric_limits<int>::max() - 3;
+    EXPECT_THROW(measure_stitches(satin(5.95), d), InputError);
+    d = rect_design();
+    d.shapes[0].origin.y = std::numeric_limits<int>::min();
+    EXPECT_THROW(measure_stitches(satin(5.95), d), InputError);
+    d = rect_design();
+    d.shapes.push_back(rectangle(1'000'000'000, 1'000'000'000, 1'000'000'000, 1'000'000'000, 1));
+    EXPECT_THROW(measure_stitches(satin(5.95), d), InputError);
+    // Apart but within the limits, the report is made as for each alone.
+    d = rect_design();
+    d.shapes.push_back(rectangle(20'000, 10, 20'000, 10, 1));
+    const StitchReport r = measure_stitches(satin(5.95), d);
+    EXPECT_EQ(r.stitches, int(satin(5.95).stitches.size()));
+    EXPECT_GT(r.coverage, 0.9);
 }
 
 TEST(StitchReport, HundredThousandStitchesQuickly) {

@@ -12,6 +12,7 @@
 #include <limits>
 #include <vector>
 
+#include "io/design_json.hpp"
 #include "preview/clip_segment.hpp"
 #include "preview/stitch_segments.hpp"
 #include "satinflow/error.hpp"
@@ -42,19 +43,32 @@ struct ShapeMask {
     }
 };
 
+// A design file may put a shape's crop anywhere an int reaches: the box of
+// all crops is found in 64 bits, and refused beyond 2^30 pixels from the
+// origin (so that it, its ends and its neighbours stay ints) or over the
+// file's limit of label pixels (the mask takes a byte a pixel).
+constexpr int64_t max_mask_coordinate = int64_t(1) << 30;
+
 ShapeMask shape_mask(const Design& design) {
     ShapeMask m;
-    int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = std::numeric_limits<int>::min(), y1 = x1;
+    int64_t x0 = std::numeric_limits<int64_t>::max(), y0 = x0, x1 = std::numeric_limits<int64_t>::min(), y1 = x1;
     for (const ShapeDesign& s : design.shapes) {
         if (s.width < 0 || s.height < 0 || s.labels.size() != size_t(s.width) * size_t(s.height))
             throw InputError("stitch report: shape " + std::to_string(s.index) +
                              ": the label image does not match its size");
         if (s.labels.empty()) continue;
-        x0 = std::min(x0, s.origin.x), y0 = std::min(y0, s.origin.y);
-        x1 = std::max(x1, s.origin.x + s.width), y1 = std::max(y1, s.origin.y + s.height);
+        x0 = std::min<int64_t>(x0, s.origin.x), y0 = std::min<int64_t>(y0, s.origin.y);
+        x1 = std::max(x1, int64_t(s.origin.x) + s.width), y1 = std::max(y1, int64_t(s.origin.y) + s.height);
     }
     if (x0 > x1) return m;
-    m.ox = x0, m.oy = y0, m.width = x1 - x0, m.height = y1 - y0;
+    if (x0 < -max_mask_coordinate || y0 < -max_mask_coordinate || x1 > max_mask_coordinate ||
+        y1 > max_mask_coordinate)
+        throw InputError("stitch report: a shape lies more than 2^30 pixels from the working image's origin");
+    if ((x1 - x0) * (y1 - y0) > design_max_total_label_pixels)
+        throw InputError("stitch report: the shapes span " + std::to_string(x1 - x0) + " x " +
+                         std::to_string(y1 - y0) + " pixels, over the limit of " +
+                         std::to_string(design_max_total_label_pixels));
+    m.ox = int(x0), m.oy = int(y0), m.width = int(x1 - x0), m.height = int(y1 - y0);
     m.v.assign(size_t(m.width) * m.height, 0);
     for (const ShapeDesign& s : design.shapes)
         for (int y = 0; y < s.height; ++y)

@@ -39,8 +39,10 @@ struct StitchReport {
 };
 
 // Throws InputError when the design's px_per_mm is not in (0, 1e6], a
-// shape's label image does not match its size, or a stitch position is not
-// finite or beyond 1000 km.
+// shape's label image does not match its size, the shapes' crops reach more
+// than 2^30 pixels from the origin or together span a box of more than
+// design_max_total_label_pixels (io/design_json.hpp), or a stitch position
+// is not finite or beyond 1000 km.
 StitchReport measure_stitches(const StitchPlan& plan, const Design& design);
 
 // Keys: coverage, spill_mm, min_stitch_mm, max_stitch_mm, p01_stitch_mm,

@@ -4,6 +4,7 @@
 #include <fontconfig/fontconfig.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
+#include FT_BITMAP_H
 #include <hb-ft.h>
 #include <hb.h>
 
@@ -83,6 +84,32 @@ std::vector<char32_t> decode_utf8(const std::string& s) {
         out.push_back(cp);
         i += len;
     }
+    return out;
+}
+
+// A glyph's coverage as 8-bit grey, top row first, w x h. An outline
+// renders to grey, but a bitmap font's strike is 1, 2 or 4 bits a pixel
+// (rows of fewer bytes than pixels) or colour, and rows may be stored
+// bottom first (a negative pitch): each is converted first. Empty when
+// FreeType cannot convert it.
+std::vector<uint8_t> grey_coverage(FT_Library lib, const FT_Bitmap& glyph) {
+    FT_Bitmap converted;
+    FT_Bitmap_Init(&converted);
+    const bool convert = glyph.pixel_mode != FT_PIXEL_MODE_GRAY;
+    if (convert && FT_Bitmap_Convert(lib, &glyph, &converted, 1)) {
+        FT_Bitmap_Done(lib, &converted);
+        return {};
+    }
+    const FT_Bitmap& b = convert ? converted : glyph;
+    const int w = int(b.width), h = int(b.rows);
+    const int full = std::max(2, int(b.num_grays)) - 1;  // the value of full coverage
+    const size_t stride = size_t(b.pitch < 0 ? -b.pitch : b.pitch);
+    std::vector<uint8_t> out(size_t(w) * size_t(h));
+    for (int r = 0; r < h; ++r) {
+        const unsigned char* row = b.buffer + stride * size_t(b.pitch < 0 ? h - 1 - r : r);
+        for (int c = 0; c < w; ++c) out[size_t(r) * w + c] = uint8_t(std::min(255, row[c] * 255 / full));
+    }
+    FT_Bitmap_Done(lib, &converted);
     return out;
 }
 
@@ -211,9 +238,8 @@ RenderedText render_text(const std::string& utf8, const TextOptions& o) {
         bm.w = int(b.width);
         bm.h = int(b.rows);
         if (bm.w == 0 || bm.h == 0) continue;
-        bm.px.resize(size_t(bm.w) * bm.h);
-        for (int r = 0; r < bm.h; ++r)
-            std::copy_n(b.buffer + ptrdiff_t(r) * b.pitch, bm.w, bm.px.begin() + ptrdiff_t(r) * bm.w);
+        bm.px = grey_coverage(ft.lib, b);
+        if (bm.px.empty()) continue;
         x0 = std::min(x0, double(bm.left)), y0 = std::min(y0, double(bm.top));
         x1 = std::max(x1, double(bm.left + bm.w)), y1 = std::max(y1, double(bm.top + bm.h));
         bitmaps.push_back(std::move(bm));

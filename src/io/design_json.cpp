@@ -261,6 +261,16 @@ std::string printable(std::string_view s, size_t max_len = 40) {
     return out;
 }
 
+// A value of the document for a one-line message: a number, string, true,
+// false or null as written; an array or object only by its kind, since
+// writing it out recurses as deep as it is nested (a small file can nest
+// deep enough to overflow the stack).
+std::string shown_value(const json& v) {
+    if (v.is_array()) return "[...]";
+    if (v.is_object()) return "{...}";
+    return printable(v.dump(-1, ' ', true, json::error_handler_t::replace));
+}
+
 [[noreturn]] void fail_message(const std::string& what) {
     throw InputError("design file: " + printable(what, 400));
 }
@@ -706,9 +716,7 @@ Design read_design(const json& j) {
         fail_message("format must be \"satinflow-design\"");
     if (!j.contains("version")) fail(Where(root, "version"), "missing");
     if (!j["version"].is_number_integer() || j["version"] != design_json_version)
-        fail_message("version " +
-                     printable(j["version"].dump(-1, ' ', true, json::error_handler_t::replace)) +
-                     " is not supported (this satinflow reads version " +
+        fail_message("version " + shown_value(j["version"]) + " is not supported (this satinflow reads version " +
                      std::to_string(design_json_version) + ")");
     // "stitches" is optional: a design that is not sewn has none.
     expect_object(j, root,

@@ -33,7 +33,9 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
             stack.push_back({0, n - 1});
         }
         while (!stack.empty()) {
-            auto [a, b] = stack.back();
+            // Named, not a structured binding: the tolerance lambda below
+            // captures them, which clang before 16 does not take.
+            const int a = stack.back().first, b = stack.back().second;
             stack.pop_back();
             const std::span<const Vec2> pts(loop_pts.data() + a, size_t(b - a + 1));
             FittedCurve f = fit_points(pts, false, T);
