@@ -28,8 +28,7 @@
 //
 // Legitimate outcomes: ApiError with a status the headers name (400 for a
 // bad option or input, 413 over a limit, 422 nothing to digitize); for the
-// JSON body, nlohmann's parse_error (the API answers 400 to it; see
-// parse_body for out_of_range). Anything else is a finding
+// JSON body, parse_json_request's ApiError 400. Anything else is a finding
 // (fuzz_support.hpp), ApiError 503 included: the time limit is far above
 // libFuzzer's -timeout.
 #include <cmath>
@@ -126,16 +125,12 @@ void set_form_fields(RequestOptions& o, std::string_view lines, bool lettering) 
     }
 }
 
-// The body as the API parses it. parse_error is the refusal it answers 400.
-// out_of_range (a number beyond a double: 1e400) escapes that catch in
-// server/api.cpp and is answered 500 "internal error": an open finding
-// (docs/fuzzing.md), taken as a refusal here so that the rest is fuzzed.
+// The body as the API parses it: ApiError 400 is its refusal.
 bool parse_body(std::string_view body, nlohmann::json& j) {
     try {
-        j = nlohmann::json::parse(body);
-    } catch (const nlohmann::json::parse_error&) {
-        return false;
-    } catch (const nlohmann::json::out_of_range&) {
+        j = parse_json_request(body);
+    } catch (const ApiError& e) {
+        FUZZ_CHECK(e.status() == 400);
         return false;
     }
     return true;

@@ -141,12 +141,7 @@ nlohmann::json read_json_body(const Request& req, const Response& res, const htt
     if (limit.over || res.status == 413) throw ApiError(413, too_large);
     if (!body_read) throw ApiError(400, "malformed request body");
     if (!is_json_type(req.get_header_value("Content-Type"))) throw ApiError(415, wrong_type);
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(body);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw ApiError(400, std::string("malformed JSON: ") + e.what());
-    }
+    const nlohmann::json j = parse_json_request(body);
     if (!j.is_object()) throw ApiError(400, "the JSON request is not an object");
     return j;
 }

@@ -224,4 +224,12 @@ std::vector<std::string> option_names() {
     return names;
 }
 
+nlohmann::json parse_json_request(std::string_view body) {
+    try {
+        return nlohmann::json::parse(body);
+    } catch (const nlohmann::json::exception& e) {
+        throw ApiError(400, std::string("malformed JSON: ") + e.what());
+    }
+}
+
 }  // namespace satinflow::server

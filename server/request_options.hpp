@@ -36,6 +36,10 @@ void set_option(RequestOptions& options, std::string_view name, const nlohmann::
 // a kept design (POST /api/designs/<id>/sew); any other option is 400.
 void set_sewing_option(RequestOptions& options, std::string_view name, const nlohmann::json& value);
 
+// A request body as JSON: anything nlohmann's parser refuses (bad syntax,
+// a number beyond a double such as 1e400, bad UTF-8) is ApiError 400.
+nlohmann::json parse_json_request(std::string_view body);
+
 // The accepted option names, in the order of docs/server-api.md.
 std::vector<std::string> option_names();
 

@@ -238,6 +238,8 @@ TEST_F(ServerTest, BadRequestsAre400) {
     // Lettering: malformed JSON, no text, bad values, fonts that are no family.
     expect_error(c->Post("/api/digitize", "{\"text\": ", "application/json"), 400);
     expect_error(c->Post("/api/digitize", "[1, 2]", "application/json"), 400);
+    // A number beyond a double (nlohmann's out_of_range; found by fuzz_server).
+    expect_error(c->Post("/api/digitize", R"({"text": "a", "height_mm": 1e400})", "application/json"), 400);
     expect_error(c->Post("/api/digitize", R"({"height_mm": 10})", "application/json"), 400);
     expect_error(c->Post("/api/digitize", R"({"text": "A", "height_mm": "tall"})", "application/json"), 400);
     expect_error(c->Post("/api/digitize", R"({"text": "A", "height_mm": [10]})", "application/json"), 400);

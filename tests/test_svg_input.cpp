@@ -601,16 +601,45 @@ TEST(SvgErrors, HugePageIsRefusedBeforeRendering) {
     SvgOptions wide;
     wide.max_pixels = uint64_t(1) << 62;
     EXPECT_NE(input_error([&] { render_svg(doc, 10, wide); }).find("32767"), std::string::npos);
-    // A small drawing on the same page renders.
-    const RenderedSvg dot = render_svg(svg("width=\"100000mm\" height=\"100000mm\" viewBox=\"0 0 100000 100000\"",
-                                           "<circle cx=\"50000\" cy=\"50000\" r=\"2\"/>"),
-                                       10);
+    // A small drawing on the same page: the page counts (librsvg draws
+    // filters on page-sized surfaces), but within the limits it renders.
+    const std::string dot_doc = svg("width=\"100000mm\" height=\"100000mm\" viewBox=\"0 0 100000 100000\"",
+                                    "<circle cx=\"50000\" cy=\"50000\" r=\"2\"/>");
+    EXPECT_NE(input_error([&] { render_svg(dot_doc, 10); }).find("the page is 1000000 x 1000000 pixels at 10 px/mm"),
+              std::string::npos);
+    const RenderedSvg dot = render_svg(dot_doc, 10, wide);
     EXPECT_NEAR(covered(dot).count, M_PI * 400, 100);
     SvgOptions small;
     small.max_pixels = 1000;
     EXPECT_NE(
         input_error([&] { render_svg(page_mm("<rect width=\"10\" height=\"10\"/>"), 10, small); }).find("--max-pixels"),
         std::string::npos);
+}
+
+// A blurred dot on a large page: librsvg blurs a surface as large as the
+// page at the rendering's scale, so the page is bounded, not the raster
+// (found by fuzz/fuzz_svg.cpp: 57 s and 4 GB to measure a 3 mm dot on a
+// 100 mm page, 17 s and 800 MB to render one on a 1000 mm page).
+TEST(SvgErrors, FilteredDrawingOnALargePageIsBounded) {
+    const auto blurred_dot = [](int page_mm) {
+        const std::string side = std::to_string(page_mm);
+        return svg("width=\"" + side + "mm\" height=\"" + side + "mm\" viewBox=\"0 0 " + side + " " + side + "\"",
+                   "<filter id=\"b\"><feGaussianBlur stdDeviation=\"0.3\"/></filter>"
+                   "<circle cx=\"20\" cy=\"20\" r=\"1.5\" filter=\"url(#b)\"/>");
+    };
+    // Measured with the page at 16 million pixels at most: 0.025 mm pixels here.
+    const SvgInfo info = svg_info(blurred_dot(100));
+    EXPECT_FALSE(info.empty);
+    EXPECT_NEAR(info.ink_x_mm + info.ink_width_mm / 2, 20, 0.05);
+    EXPECT_GT(info.ink_width_mm, 3);
+    EXPECT_LT(info.ink_width_mm, 3 * 1.2 + 0.1);  // the filter region: 10 % of the box on each side
+    // At 10 px/mm a 1000 mm page is 10^8 pixels: refused over a lower limit.
+    SvgOptions limit;
+    limit.max_pixels = 50'000'000;
+    EXPECT_NE(input_error([&] { render_svg(blurred_dot(1000), 10, limit); }).find("fit the page to the drawing"),
+              std::string::npos);
+    const RenderedSvg small_page = render_svg(blurred_dot(100), 10, limit);
+    EXPECT_GT(covered(small_page).count, M_PI * 15 * 15 * 0.8);
 }
 
 TEST(SvgErrors, BadResolutions) {

@@ -18,8 +18,11 @@ namespace satinflow {
 
 struct SvgOptions {
     uint64_t max_bytes = 32ull << 20;   // larger documents are refused
-    // Largest rendered raster, checked before allocating it (measuring the
-    // drawing takes renderings of at most 1024 x 1024 pixels besides).
+    // Largest rendered raster, and largest page at the rendering's
+    // resolution (librsvg draws filters and masks on page-sized surfaces),
+    // both checked before rendering; measuring the drawing takes renderings
+    // of at most 1024 x 1024 pixels besides, with the page at most 16
+    // million pixels at their scale.
     uint64_t max_pixels = 100'000'000;
 };
 
@@ -35,7 +38,8 @@ struct SvgInfo {
     bool physical = false;
     // The bounding box of what is drawn on the page (the drawing is clipped
     // to it), measured on a rendering: by svg_info to about 1/500 of its
-    // larger side, by render_svg to a pixel of its raster; exactly for
+    // larger side or a pixel of the page rendered at 16 million pixels,
+    // whichever is larger, by render_svg to a pixel of its raster; exactly for
     // straight edges along the axes. Invisible elements do not count; clip
     // paths, markers and filters do.
     double ink_x_mm = 0, ink_y_mm = 0, ink_width_mm = 0, ink_height_mm = 0;
@@ -67,8 +71,8 @@ SvgInfo svg_info(const std::string& bytes, const SvgOptions& options = {});
 // Renders the drawn part at px_per_mm pixels per document millimetre; pixel
 // (i, j) covers [origin_x_mm + i / px_per_mm, origin_x_mm + (i + 1) /
 // px_per_mm) and the same down. Throws InputError as svg_info does, and when
-// px_per_mm is not positive and finite, nothing is drawn, the raster would
-// be over max_pixels or 32767 pixels on a side, or the document reaches
+// px_per_mm is not positive and finite, nothing is drawn, the page or the
+// raster would be over max_pixels or the raster over 32767 pixels on a side, or the document reaches
 // over 4 million pixels from it (Cairo's coordinates would overflow).
 RenderedSvg render_svg(const std::string& bytes, double px_per_mm, const SvgOptions& options = {});
 

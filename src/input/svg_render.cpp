@@ -41,6 +41,12 @@ constexpr int kMeasurePasses = 8;
 // pixels); the page and librsvg's geometry are kept within half of that.
 constexpr double kMaxDeviceCoordinate = 4e6;
 constexpr double kMaxSide = 32767;  // of a Cairo image surface
+// librsvg draws filters, masks and groups with opacity on temporary
+// surfaces as large as the whole page at the rendering's scale, whatever
+// part of it is rendered: measuring renderings keep the page within this
+// many pixels (and within max_pixels), and render_svg refuses a page over
+// max_pixels at its resolution.
+constexpr double kMeasurePagePixels = 16e6;
 
 struct GObjectUnref {
     void operator()(void* object) const { g_object_unref(object); }
@@ -282,8 +288,9 @@ struct Ink {
 // pixels per mm, then again over what was covered until the drawing spans
 // half the rendering; a drawing that reaches the rendering's border inside
 // the page is looked for again over a region three times as large.
-std::optional<Ink> measure_ink(const Document& doc, double max_scale) {
+std::optional<Ink> measure_ink(const Document& doc, double max_scale, double max_page_pixels) {
     if (!doc.geometry) return std::nullopt;
+    max_scale = std::min(max_scale, std::sqrt(max_page_pixels / (doc.page.width() * doc.page.height())));
     const Box known = doc.page.united(*doc.geometry);
     Box region = doc.geometry->grown(doc.geometry->side() / 4).cut_to(doc.page);
     std::optional<Ink> found;
@@ -334,7 +341,8 @@ std::string pixel_count(double v) {
 
 SvgInfo svg_info(const std::string& bytes, const SvgOptions& options) {
     const Document doc = load(bytes, options);
-    const std::optional<Ink> ink = measure_ink(doc, std::numeric_limits<double>::infinity());
+    const std::optional<Ink> ink = measure_ink(doc, std::numeric_limits<double>::infinity(),
+                                               std::min(kMeasurePagePixels, double(options.max_pixels)));
     return info_of(doc, ink ? std::optional<Box>(ink->box) : std::nullopt);
 }
 
@@ -342,8 +350,17 @@ RenderedSvg render_svg(const std::string& bytes, double px_per_mm, const SvgOpti
     if (!(std::isfinite(px_per_mm) && px_per_mm > 0))
         throw InputError("SVG: pixels per mm must be positive and finite, not " + number(px_per_mm));
     const Document doc = load(bytes, options);
+    const double page_width = doc.page.width() * px_per_mm, page_height = doc.page.height() * px_per_mm;
+    if (std::max(page_width, page_height) > kMaxDeviceCoordinate)
+        throw InputError("SVG: the page reaches over " + number(doc.page.side()) + " mm, too far to render at " +
+                         number(px_per_mm) + " px/mm");
+    if (page_width * page_height > double(options.max_pixels))
+        throw InputError("SVG: the page is " + pixel_count(page_width) + " x " +
+                         pixel_count(page_height) + " pixels at " + number(px_per_mm) +
+                         " px/mm, over the limit of " + std::to_string(options.max_pixels) +
+                         " (--max-pixels); fit the page to the drawing or lower the resolution");
     // Measured no finer than the raster, which is cut to what it covers.
-    const std::optional<Ink> ink = measure_ink(doc, px_per_mm);
+    const std::optional<Ink> ink = measure_ink(doc, px_per_mm, double(options.max_pixels));
     if (!ink) throw InputError("SVG: nothing is drawn");
     RenderedSvg out;
     out.px_per_mm = px_per_mm;
