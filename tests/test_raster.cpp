@@ -6,6 +6,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <csetjmp>
 #include <cstring>
@@ -862,6 +863,72 @@ TEST(Foreground, ThresholdOnLuminance) {
     EXPECT_THROW(foreground_weight(grey, bad), InputError);
     bad.threshold = std::nan("");
     EXPECT_THROW(foreground_weight(grey, bad), InputError);
+}
+
+// foreground_mask decides with integer cuts what thresholding the weights
+// decides with floats: the same pixels on random images of every channel
+// count, with few and with many levels (so that the cut falls between
+// samples and on them), alpha varying or not, inverted or not.
+TEST(Foreground, MaskIsTheThresholdedWeight) {
+    std::mt19937 rng(31);
+    for (int trial = 0; trial < 400; ++trial) {
+        Image img;
+        img.width = 1 + int(rng() % 40);
+        img.height = 1 + int(rng() % 40);
+        img.channels = 1 + int(rng() % 4);
+        const int levels = std::array{2, 3, 17, 256, 65536}[rng() % 5];
+        const bool constant_alpha = rng() % 4 == 0;
+        img.samples.resize(size_t(img.width) * img.height * img.channels);
+        for (size_t i = 0; i < img.samples.size(); ++i) {
+            const bool alpha = img.has_alpha() && i % img.channels == size_t(img.channels - 1);
+            const uint32_t level = rng() % levels;
+            img.samples[i] = alpha && constant_alpha ? 40000 : uint16_t(level * 65535 / (levels - 1));
+        }
+        for (const bool invert : {false, true}) {
+            for (const double threshold : {-1.0, 0.5}) {
+                ForegroundOptions o;
+                o.invert = invert;
+                o.threshold = threshold;
+                const Mask fast = foreground_mask(img, o);
+                const Mask slow = threshold_weight(foreground_weight(img, o));
+                ASSERT_EQ(fast.width, slow.width);
+                ASSERT_EQ(fast.height, slow.height);
+                ASSERT_EQ(fast.data, slow.data) << "trial " << trial << ", " << img.channels << " channels, "
+                                                << levels << " levels, invert " << invert;
+            }
+        }
+    }
+    // Every value of the measure round the cut present, so that a cut one
+    // off shows: every grey sample and every alpha (256 x 256, black border
+    // row), and an RGB cube of all colours 0..8 inside a black frame (the
+    // squared distances 0..192 to black, one half at 48).
+    const auto same = [](const Image& img) {
+        for (const bool invert : {false, true}) {
+            ForegroundOptions o;
+            o.invert = invert;
+            EXPECT_EQ(foreground_mask(img, o).data, threshold_weight(foreground_weight(img, o)).data)
+                << img.channels << " channels, invert " << invert;
+        }
+    };
+    for (const int channels : {1, 2}) {
+        Image all;
+        all.width = 256, all.height = 258, all.channels = channels;
+        all.samples.assign(size_t(all.width) * all.height * channels, 0);
+        for (int v = 0; v < 65536; ++v) {
+            uint16_t* p = all.samples.data() + (size_t(all.width) + v) * channels;  // from row 1
+            p[0] = uint16_t(v);
+            if (channels == 2) p[0] = 0, p[1] = uint16_t(v);
+        }
+        same(all);
+    }
+    Image cube;
+    cube.width = 29, cube.height = 29, cube.channels = 3;
+    cube.samples.assign(29 * 29 * 3, 0);
+    for (int c = 0; c < 729; ++c) {
+        uint16_t* p = cube.samples.data() + (size_t(1 + c / 27) * 29 + 1 + c % 27) * 3;
+        p[0] = uint16_t(c % 9), p[1] = uint16_t(c / 9 % 9), p[2] = uint16_t(c / 81);
+    }
+    same(cube);
 }
 
 TEST(Foreground, BorderColourTieGoesToSmallestColour) {

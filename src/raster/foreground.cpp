@@ -160,9 +160,104 @@ FloatRaster foreground_weight(const Image& image, const ForegroundOptions& optio
     return out;
 }
 
+namespace {
+
+// The smallest integer m in [0, hi] with pred(m) (pred false up to some m,
+// then true), or hi + 1 when there is none.
+template <class Pred>
+uint64_t first_true(uint64_t hi, Pred&& pred) {
+    uint64_t lo = 0, end = hi + 1;
+    while (lo < end) {
+        const uint64_t mid = lo + (end - lo) / 2;
+        if (pred(mid)) end = mid;
+        else lo = mid + 1;
+    }
+    return lo;
+}
+
+// Whether weight `v` is shape, as foreground_weight's value then the mask's
+// threshold decide it.
+bool is_shape(float v, bool invert) { return (invert ? 1.0f - v : v) > 0.5f; }
+
+}  // namespace
+
+// The same pixels as thresholding foreground_weight, without its floats:
+// where the weight is a monotone function of one integer per pixel (the
+// alpha sample, or the squared distance to the border colour), the pixels
+// over one half are those on one side of a cut found by bisection with the
+// very expression foreground_weight evaluates.
 Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
+    check_image(image);
     Mask out(image.width, image.height);
-    for_each_weight(image, options, [&](size_t i, float v) { out.data[i] = v > 0.5f; });
+    const size_t n = size_t(image.width) * image.height;
+    const bool use_threshold = !(options.threshold < 0.0);
+    if (n == 0 || use_threshold) {
+        for_each_weight(image, options, [&](size_t i, float v) { out.data[i] = v > 0.5f; });
+        return out;
+    }
+    const int channels = image.channels, colour = colour_channels(image);
+    const uint16_t* samples = image.samples.data();
+    const bool invert = options.invert;
+    uint8_t* mask = out.data.data();
+    // Pixel i is shape when its integer measure is at least `cut` (or, with
+    // `below`, under it).
+    const auto fill = [&](auto&& measure, uint64_t cut, bool below) {
+        for (size_t i = 0; i < n; ++i) mask[i] = (measure(i) >= cut) != below;
+    };
+    if (alpha_varies(image)) {
+        const auto weight = [](uint64_t a) { return float(double(a) / kMaxSample); };
+        // Without invert the weight rises with alpha: shape from a cut up;
+        // with invert, shape below the first alpha that is no longer shape.
+        const uint64_t cut = first_true(65535, [&](uint64_t a) { return is_shape(weight(a), invert) != invert; });
+        fill([&](size_t i) { return uint64_t(samples[i * channels + channels - 1]); }, cut, invert);
+        return out;
+    }
+    const uint64_t key = border_colour(image, colour);
+    int64_t border[3] = {0, 0, 0};
+    if (colour == 1) {
+        border[0] = int64_t(key);
+    } else {
+        border[0] = int64_t(key >> 32);
+        border[1] = int64_t((key >> 16) & 0xFFFF);
+        border[2] = int64_t(key & 0xFFFF);
+    }
+    // Squared distances are integers under 2^34, exact in the doubles
+    // foreground_weight computes them in (three channels written out: the
+    // compiler then keeps the loop over pixels tight).
+    const auto distance2 = [&](size_t i) {
+        const uint16_t* p = samples + i * channels;
+        const int64_t d0 = int64_t(p[0]) - border[0];
+        if (colour == 1) return uint64_t(d0 * d0);
+        const int64_t d1 = int64_t(p[1]) - border[1], d2 = int64_t(p[2]) - border[2];
+        return uint64_t(d0 * d0) + uint64_t(d1 * d1) + uint64_t(d2 * d2);
+    };
+    uint64_t max_distance2 = 0;
+    if (colour == 1) {
+        // Grey: the farthest sample is the smallest or the largest.
+        uint16_t lo = 65535, hi = 0;
+        for (size_t i = 0; i < n; ++i) {
+            const uint16_t v = samples[i * channels];
+            lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+        const int64_t a = int64_t(lo) - border[0], b = int64_t(hi) - border[0];
+        max_distance2 = uint64_t(std::max(a * a, b * b));
+    } else {
+        for (size_t i = 0; i < n; ++i) max_distance2 = std::max(max_distance2, distance2(i));
+    }
+    const double inv_max = max_distance2 > 0 ? 1.0 / std::sqrt(double(max_distance2)) : 0.0;
+    const auto weight = [&](uint64_t d2) { return float(std::min(1.0, std::sqrt(double(d2)) * inv_max)); };
+    const uint64_t cut = first_true(max_distance2, [&](uint64_t d2) { return is_shape(weight(d2), invert) != invert; });
+    if (colour == 1 && channels == 1) {
+        // The cut as a band of samples round the border colour.
+        uint8_t table[65536];
+        for (int v = 0; v < 65536; ++v) {
+            const int64_t d = v - border[0];
+            table[v] = (uint64_t(d * d) >= cut) != invert;
+        }
+        for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i]];
+        return out;
+    }
+    fill(distance2, cut, invert);
     return out;
 }
 
