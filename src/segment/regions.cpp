@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "raster/runs.hpp"
 
@@ -201,22 +202,24 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
             while (parent[r] != r) r = parent[r] = parent[parent[r]];
             return r;
         };
+        // A pixel and the one diagonally below it are already one part when
+        // either pixel between them is uncut; so only the ends of runs, whose
+        // side neighbour is not, can touch another part at a corner.
         bool joined = false;
-        for (int y = 0; y + 1 < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const int32_t v = at(x, y);
-                if (v < 0) continue;
-                for (int dx : {-1, 1}) {
-                    const int nx = x + dx;
-                    if (!valid(nx, y + 1)) continue;
-                    const int32_t u = at(nx, y + 1);
-                    if (u < 0 || at(nx, y) == kCut || at(x, y + 1) == kCut) continue;
-                    const int a = root(v), b = root(u);
-                    if (a == b) continue;
-                    parent[std::max(a, b)] = std::min(a, b);  // the root stays the first in raster order
-                    joined = true;
-                }
+        for (const Run& r : runs.runs) {
+            const int y = r.y;
+            if (y + 1 >= h) continue;
+            for (const auto& [x, dx] : {std::pair{r.x0, -1}, std::pair{r.x1, 1}}) {
+                const int nx = x + dx;
+                if (!valid(nx, y + 1)) continue;
+                const int32_t v = at(x, y), u = at(nx, y + 1);
+                if (u < 0 || at(nx, y) == kCut || at(x, y + 1) == kCut) continue;
+                const int a = root(v), b = root(u);
+                if (a == b) continue;
+                parent[std::max(a, b)] = std::min(a, b);  // the root stays the first in raster order
+                joined = true;
             }
+        }
         if (joined) {
             std::vector<int> id(next, -1);
             std::vector<int64_t> area;
