@@ -20,13 +20,26 @@ std::vector<uint8_t> flat_pixels(const ColorRaster& r, int step) {
             if (std::abs(int((a >> s) & 0xff) - int((b >> s) & 0xff)) > step) return false;
         return true;
     };
-    for (int y = 1; y + 1 < h; ++y)
-        for (int x = 1; x + 1 < w; ++x) {
-            const size_t i = size_t(y) * w + x;
-            if (!r.opaque[i] || !r.opaque[i - 1] || !r.opaque[i + 1] || !r.opaque[i - w] || !r.opaque[i + w]) continue;
-            const uint32_t c = r.rgb[i];
-            flat[i] = close(c, r.rgb[i - 1]) && close(c, r.rgb[i + 1]) && close(c, r.rgb[i - w]) && close(c, r.rgb[i + w]);
+    if (w < 3 || h < 3) return flat;
+    // Each pair of neighbours compared once: `right[x]` for (x, y) and
+    // (x + 1, y), `down[x]` for (x, y) and (x, y + 1), both opaque.
+    std::vector<uint8_t> right(w), down_above(w), down(w);
+    const auto pairs = [&](int y, std::vector<uint8_t>& d) {
+        const size_t row = size_t(y) * w;
+        for (int x = 0; x < w; ++x) {
+            const size_t i = row + x;
+            d[x] = r.opaque[i] && r.opaque[i + w] && close(r.rgb[i], r.rgb[i + w]);
         }
+    };
+    pairs(0, down_above);
+    for (int y = 1; y + 1 < h; ++y) {
+        const size_t row = size_t(y) * w;
+        pairs(y, down);
+        for (int x = 0; x + 1 < w; ++x)
+            right[x] = r.opaque[row + x] && r.opaque[row + x + 1] && close(r.rgb[row + x], r.rgb[row + x + 1]);
+        for (int x = 1; x + 1 < w; ++x) flat[row + x] = right[x - 1] && right[x] && down_above[x] && down[x];
+        down_above.swap(down);
+    }
     return flat;
 }
 

@@ -49,7 +49,7 @@ uint32_t border_colour(const ColorRaster& r) {
 
 }  // namespace
 
-ColorSeparation separate_colors(const Image& image, const ColorOptions& o) {
+ColorSeparation separate_colors(const Image& image, const ColorOptions& o, bool label_one_colour) {
     ColorSeparation out;
     LabelImage& li = out.image;
     li.width = image.width, li.height = image.height;
@@ -69,7 +69,7 @@ ColorSeparation separate_colors(const Image& image, const ColorOptions& o) {
     po.min_votes = std::max<int64_t>(16, flat_votes / 1000);
     if (!use_alpha) po.background = unpack(border_colour(raster));
     out.colours = find_palette(raster, flat, po);
-    if (out.colours.empty()) return out;
+    if (out.colours.empty() || (out.colours.size() == 1 && !label_one_colour)) return out;
 
     // Thread colours in Lab, the background last (label -1).
     std::vector<Lab> labs;

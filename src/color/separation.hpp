@@ -31,7 +31,10 @@ struct ColorSeparation {
 };
 
 // The image's thread colours and its pixels' labels at its own resolution.
-ColorSeparation separate_colors(const Image& image, const ColorOptions& options);
+// With label_one_colour false, an image of at most one thread colour gets
+// its colours only (every label -1): the caller picks such a shape by the
+// foreground rule.
+ColorSeparation separate_colors(const Image& image, const ColorOptions& options, bool label_one_colour = true);
 
 // The labels at `scale` times the resolution: each label's area resampled
 // as a weight (resample.hpp), every pixel given the label of largest weight.

@@ -35,7 +35,7 @@ WorkingLayers working_layers(const Image& image, const DigitizeOptions& o) {
     const bool forced = o.one_layer || fg.invert || !(fg.threshold < 0.0);
     WorkingLayers w;
     ColorSeparation sep;
-    if (!forced) sep = separate_colors(image, o.colors);
+    if (!forced) sep = separate_colors(image, o.colors, false);
     if (forced || sep.colours.size() <= 1) {
         const double scale = o.pipeline.scale;
         const Mask mask = scale == 1.0 ? foreground_mask(image, fg) : threshold_weight(resample(foreground_weight(image, fg), scale));
@@ -59,21 +59,33 @@ std::vector<LayeredCrop> layer_shapes(const LabelImage& li, int layers, int marg
         int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
     };
     std::vector<Box> box(layers);
-    for (int y = 0; y < li.height; ++y)
-        for (int x = 0; x < li.width; ++x) {
-            const int l = li.at(x, y);
-            if (l < 0) continue;
-            Box& b = box[l];
-            b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, x), b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y);
+    const int w = li.width;
+    for (int y = 0; y < li.height; ++y) {
+        // Runs of one label along the row: a box grows once a run.
+        const int16_t* row = li.labels.data() + size_t(y) * w;
+        for (int x = 0; x < w;) {
+            const int16_t l = row[x];
+            int end = x + 1;
+            while (end < w && row[end] == l) ++end;
+            if (l >= 0) {
+                Box& b = box[l];
+                b.x0 = std::min(b.x0, x), b.x1 = std::max(b.x1, end - 1);
+                b.y0 = std::min(b.y0, y), b.y1 = y;
+            }
+            x = end;
         }
+    }
     std::vector<LayeredCrop> out;
     for (int l = 0; l < layers; ++l) {
         const Box& b = box[l];
         if (b.x1 < 0) continue;
         // The layer's box alone, so memory follows the layer's extent.
         Mask m(b.x1 - b.x0 + 1, b.y1 - b.y0 + 1);
-        for (int y = b.y0; y <= b.y1; ++y)
-            for (int x = b.x0; x <= b.x1; ++x) m.at(x - b.x0, y - b.y0) = li.at(x, y) == l;
+        for (int y = b.y0; y <= b.y1; ++y) {
+            const int16_t* src = li.labels.data() + size_t(y) * w + b.x0;
+            uint8_t* dst = m.data.data() + size_t(y - b.y0) * m.width;
+            for (int x = 0; x < m.width; ++x) dst[x] = src[x] == l;
+        }
         for (ShapeCrop& c : split_shapes(m, margin)) {
             c.origin.x += b.x0, c.origin.y += b.y0;
             out.push_back({std::move(c), l});
