@@ -32,19 +32,22 @@ void digital_line(Vec2 a, Vec2 b, Visit visit) {
 
 }  // namespace
 
+// A directed pixel edge between corners as one number: its start corner's
+// key (y * (w + 1) + x for corner (x, y)) times 4 plus its direction, the
+// directions numbered so that the numbers sort as (start corner, end x,
+// end y) do.
+enum EdgeDirection : int { kLeft = 0, kUp = 1, kDown = 2, kRight = 3 };
+constexpr int kEdgeDx[4] = {-1, 0, 0, 1}, kEdgeDy[4] = {0, -1, 1, 0};
+
 std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<int32_t>& labels, int w, int h,
                                                             int regions, Pixel origin) {
     // Directed pixel edges between corners (corner (i, j) is the point
     // (i - 0.5, j - 0.5)), the region on their right in image coordinates,
     // gathered per region.
-    struct Edge {
-        int x0, y0, x1, y1;
-        int64_t key;  // start corner
-    };
-    std::vector<std::vector<Edge>> edges(regions);
+    std::vector<std::vector<uint64_t>> edges(regions);
     const int64_t stride = w + 1;
-    auto add = [&](int v, int x0, int y0, int x1, int y1) {
-        if (v >= 0 && v < regions) edges[v].push_back({x0, y0, x1, y1, y0 * stride + x0});
+    auto add = [&](int v, int x0, int y0, EdgeDirection d) {
+        if (v >= 0 && v < regions) edges[v].push_back(uint64_t(y0 * stride + x0) << 2 | uint64_t(d));
     };
     // Horizontal edges between rows y - 1 and y (rows -1 and h are outside),
     // then vertical edges between columns x - 1 and x: each place where the
@@ -59,8 +62,8 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
             if (std::equal(up + x0, up + x1, cur + x0)) continue;  // most of a row is
             for (int x = x0; x < x1; ++x) {
                 if (up[x] == cur[x]) continue;
-                add(cur[x], x, y, x + 1, y);  // top edge of (x, y)
-                add(up[x], x + 1, y, x, y);   // bottom edge of (x, y - 1)
+                add(cur[x], x, y, kRight);    // top edge of (x, y)
+                add(up[x], x + 1, y, kLeft);  // bottom edge of (x, y - 1)
             }
         }
     }
@@ -69,8 +72,8 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
         auto vertical = [&](int x) {
             const int32_t left = x > 0 ? row[x - 1] : -1, right = x < w ? row[x] : -1;
             if (left == right) return;
-            add(right, x, y + 1, x, y);  // left edge of (x, y)
-            add(left, x, y, x, y + 1);   // right edge of (x - 1, y)
+            add(right, x, y + 1, kUp);  // left edge of (x, y)
+            add(left, x, y, kDown);     // right edge of (x - 1, y)
         };
         vertical(0);
         vertical(w);
@@ -87,29 +90,30 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
     std::vector<int32_t> first_out(size_t(stride) * (h + 1), -1);
     for (int v = 0; v < regions; ++v) {
         auto& ev = edges[v];
-        std::sort(ev.begin(), ev.end(), [](const Edge& a, const Edge& b) {
-            return a.key < b.key || (a.key == b.key && (a.x1 < b.x1 || (a.x1 == b.x1 && a.y1 < b.y1)));
-        });
-        for (int i = int(ev.size()) - 1; i >= 0; --i) first_out[ev[i].key] = i;
+        std::sort(ev.begin(), ev.end());
+        const int n_edges = int(ev.size());
+        for (int i = n_edges - 1; i >= 0; --i) first_out[ev[i] >> 2] = i;
         std::vector<char> used(ev.size(), 0);
         std::vector<std::vector<Vec2>> outer, holes;
-        for (int start = 0; start < int(ev.size()); ++start) {
+        for (int start = 0; start < n_edges; ++start) {
             if (used[start]) continue;
             loop.clear();
             int e = start;
             while (!used[e]) {
                 used[e] = 1;
-                loop.push_back({ev[e].x0, ev[e].y0});
-                const int64_t key = ev[e].y1 * stride + ev[e].x1;
+                const int64_t from = int64_t(ev[e] >> 2);
+                const int x0 = int(from % stride), y0 = int(from / stride);
+                loop.push_back({x0, y0});
+                const int d = int(ev[e] & 3), dx = kEdgeDx[d], dy = kEdgeDy[d];
+                const int64_t key = (y0 + dy) * stride + x0 + dx;
                 // Where two edges leave a corner (pixels touching diagonally),
                 // turn right, so 4-connected parts get loops of their own.
-                const int dx = ev[e].x1 - ev[e].x0, dy = ev[e].y1 - ev[e].y0;
                 int pick = -1;
-                for (int cand = first_out[key]; cand >= 0 && cand < int(ev.size()) && ev[cand].key == key; ++cand) {
-                    const auto it = ev.begin() + cand;
+                for (int cand = first_out[key]; cand >= 0 && cand < n_edges && int64_t(ev[cand] >> 2) == key;
+                     ++cand) {
                     if (used[cand] && cand != start) continue;
-                    const int ex = it->x1 - it->x0, ey = it->y1 - it->y0;
-                    if (pick < 0 || dx * ey - dy * ex > 0) pick = cand;
+                    const int cd = int(ev[cand] & 3);
+                    if (pick < 0 || dx * kEdgeDy[cd] - dy * kEdgeDx[cd] > 0) pick = cand;
                 }
                 if (pick < 0) break;
                 e = pick;
@@ -132,7 +136,7 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
         }
         for (auto& hl : holes) outer.push_back(std::move(hl));
         out[v] = std::move(outer);
-        for (const Edge& ed : ev) first_out[ed.key] = -1;
+        for (const uint64_t ed : ev) first_out[ed >> 2] = -1;
     }
     return out;
 }
