@@ -37,6 +37,22 @@ std::filesystem::path fresh_temp_dir(const std::string& name) {
     return d;
 }
 
+void ScratchFolderTest::SetUp() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fresh_temp_dir(std::string(info->test_suite_name()) + "-" + info->name());
+}
+
+void ScratchFolderTest::TearDown() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+}
+
+std::filesystem::path ScratchFolderTest::write(const std::string& name, const std::string& bytes) const {
+    const std::filesystem::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+}
+
 Mask render_glyph(const std::string& font_file, char32_t ch, int pixel_height, double degrees) {
     FT_Library lib;
     if (FT_Init_FreeType(&lib)) throw std::runtime_error("FreeType init");

@@ -2,6 +2,8 @@
 // rendered with FreeType, and the shared test images.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -186,6 +188,17 @@ CliRun run_cli(const std::string& args, const std::filesystem::path& dir);
 
 // An empty folder of its own under the system's temporary folder.
 std::filesystem::path fresh_temp_dir(const std::string& name);
+
+// A fixture with a fresh folder per test (named after the test), removed
+// afterwards.
+class ScratchFolderTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    // Writes `bytes` to the file `name` in the folder; its path.
+    std::filesystem::path write(const std::string& name, const std::string& bytes) const;
+    std::filesystem::path dir_;
+};
 
 // A glyph rendered at `pixel_height` and rotated by `degrees`, with a margin,
 // thresholded at half coverage.

@@ -14,6 +14,7 @@
 
 #include "satinflow/error.hpp"
 #include "satinflow/svg.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace satinflow;
@@ -104,26 +105,7 @@ std::string input_error(const std::function<void()>& f) {
     return {};
 }
 
-// A scratch folder per test, removed afterwards.
-class SvgFiles : public ::testing::Test {
-protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("satinflow-svg-" + std::to_string(::getpid()) + "-" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    fs::path write(const std::string& name, const std::string& bytes) const {
-        const fs::path p = dir_ / name;
-        std::ofstream(p, std::ios::binary) << bytes;
-        return p;
-    }
-    fs::path dir_;
-};
+class SvgFiles : public test::ScratchFolderTest {};
 
 // An opaque red PNG, `side` pixels square.
 std::string red_png(int side) {

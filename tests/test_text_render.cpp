@@ -13,32 +13,14 @@
 
 #include "satinflow/error.hpp"
 #include "satinflow/text.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace satinflow {
 namespace {
 
-// A fresh scratch folder per test, removed afterwards.
-class TextFonts : public ::testing::Test {
-protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("satinflow-text-" + std::to_string(::getpid()) + "-" + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(dir_, ec);
-    }
-    std::string write(const std::string& name, const std::string& bytes) const {
-        const fs::path p = dir_ / name;
-        std::ofstream(p, std::ios::binary) << bytes;
-        return p.string();
-    }
-    fs::path dir_;
-};
+class TextFonts : public test::ScratchFolderTest {};
 
 // A BDF bitmap font of one strike, 32 pixels, with one glyph 'A': a 16 x 24
 // box whose outer two columns and rows 0, 1, 12 and 13 are set (144 pixels).
@@ -68,7 +50,7 @@ std::string box_font() {
 
 TEST_F(TextFonts, BitmapFontGlyphsAreTheirBits) {
     TextOptions o;
-    o.font = write("box.bdf", box_font());
+    o.font = write("box.bdf", box_font()).string();
     o.em_px = 32;  // the strike's size
     o.min_em_px = 8;
     const RenderedText t = render_text("AA", o);
@@ -99,7 +81,7 @@ TEST_F(TextFonts, DamagedFontFilesAreInputErrors) {
     o.em_px = 32;
     for (const std::string& bytes : {std::string(), font.substr(0, 12), font.substr(0, 2000), std::string(500, 'x'),
                                      box_font().substr(0, 300)}) {
-        o.font = write("damaged.ttf", bytes);
+        o.font = write("damaged.ttf", bytes).string();
         EXPECT_THROW(render_text("Satin", o), InputError) << bytes.size() << " bytes";
     }
 }

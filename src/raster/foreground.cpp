@@ -7,6 +7,7 @@
 #include "raster/foreground.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -63,6 +64,13 @@ uint64_t border_colour(const Image& image, int colour) {
     return best;
 }
 
+// The border colour's channels (the first alone for grey; the others 0).
+std::array<int64_t, 3> border_channels(const Image& image, int colour) {
+    const uint64_t key = border_colour(image, colour);
+    if (colour == 1) return {int64_t(key), 0, 0};
+    return {int64_t(key >> 32), int64_t((key >> 16) & 0xFFFF), int64_t(key & 0xFFFF)};
+}
+
 void check_image(const Image& image) {
     if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
         image.samples.size() != size_t(image.width) * image.height * image.channels)
@@ -114,15 +122,8 @@ void for_each_weight(const Image& image, const ForegroundOptions& options, Emit&
         for (size_t i = 0; i < n; ++i) emit(i, float(samples[i * channels + channels - 1] / kMaxSample));
     } else {
         // Distance to the border colour, scaled so that the farthest pixel is 1.
-        const uint64_t key = border_colour(image, colour);
-        double border[3] = {0.0, 0.0, 0.0};
-        if (colour == 1) {
-            border[0] = double(key);
-        } else {
-            border[0] = double(key >> 32);
-            border[1] = double((key >> 16) & 0xFFFF);
-            border[2] = double(key & 0xFFFF);
-        }
+        const std::array<int64_t, 3> channel = border_channels(image, colour);
+        const double border[3] = {double(channel[0]), double(channel[1]), double(channel[2])};
         auto distance2 = [&](size_t i) {
             const uint16_t* p = samples + i * channels;
             double sum = 0.0;
@@ -212,15 +213,7 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         fill([&](size_t i) { return uint64_t(samples[i * channels + channels - 1]); }, cut, invert);
         return out;
     }
-    const uint64_t key = border_colour(image, colour);
-    int64_t border[3] = {0, 0, 0};
-    if (colour == 1) {
-        border[0] = int64_t(key);
-    } else {
-        border[0] = int64_t(key >> 32);
-        border[1] = int64_t((key >> 16) & 0xFFFF);
-        border[2] = int64_t(key & 0xFFFF);
-    }
+    const std::array<int64_t, 3> border = border_channels(image, colour);
     // Squared distances are integers under 2^34, exact in the doubles
     // foreground_weight computes them in (three channels written out: the
     // compiler then keeps the loop over pixels tight).
