@@ -46,9 +46,9 @@
 #include "design_store.hpp"
 #include "digitize_job.hpp"
 #include "fuzz_support.hpp"
-#include "image_size.hpp"
 #include "point_query.hpp"
 #include "raster/image_io.hpp"
+#include "raster/image_size.hpp"
 #include "request_options.hpp"
 #include "routes.hpp"
 

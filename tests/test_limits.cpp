@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "satinflow/error.hpp"
@@ -87,6 +88,34 @@ TEST(Limits, SvgNestingAndReferencesAreRefused) {
         EXPECT_EQ(r.err.rfind("satinflow: SVG: ", 0), 0u) << r.err;
         EXPECT_TRUE(empty_or_missing(dir / "out"));
     }
+}
+
+// An image file whose header is over the pixel limit is refused from its
+// first chunk: a (sparse) 600 MB PGM that declares 10001 x 10000 pixels is
+// not read whole. The peak memory of the program, from Python's
+// getrusage, stays far under the file's size (the whole file read was
+// over 600 MB).
+TEST(Limits, ImageOverThePixelLimitIsRefusedBeforeReading) {
+    const fs::path dir = fresh_temp_dir("limits-image-size");
+    const fs::path big = dir / "big.pgm";
+    write(big, "P5 10001 10000 255\n");
+    fs::resize_file(big, 600u << 20);
+    const CliRun r = satinflow::test::run_shell(
+        "python3 -c \"import resource, subprocess, sys; "
+        "p = subprocess.run(sys.argv[1:], stderr=subprocess.PIPE, text=True); "
+        "print(p.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss); "
+        "sys.stderr.write(p.stderr)\" " +
+            std::string(SATINFLOW_CLI) + " digitize " + q(big) + " -o " + q(dir / "out"),
+        dir);
+    int code = -1;
+    long rss_kb = -1;
+    std::istringstream(r.out) >> code >> rss_kb;
+    EXPECT_EQ(code, int(ExitCode::bad_input)) << r.out << r.err;
+    EXPECT_TRUE(one_line(r.err)) << r.err;
+    EXPECT_NE(r.err.find("over the limit of 100000000 (--max-pixels)"), std::string::npos) << r.err;
+    EXPECT_GT(rss_kb, 0);
+    EXPECT_LT(rss_kb, 300 * 1024) << "peak " << rss_kb << " KiB";
+    EXPECT_TRUE(empty_or_missing(dir / "out"));
 }
 
 TEST(Limits, SvgOverItsByteLimitIsRefusedBeforeReading) {

@@ -21,8 +21,8 @@
 
 #include "design_store.hpp"
 #include "satinflow/geometry.hpp"
-#include "image_size.hpp"
 #include "api_error.hpp"
+#include "raster/image_size.hpp"
 #include "request_options.hpp"
 #include "routes.hpp"
 #include "server.hpp"
@@ -573,6 +573,7 @@ TEST(ServerRoutes, OnlyExactNames) {
 }
 
 TEST(ServerImageSize, FromTheHeader) {
+    using satinflow::declared_image_size;
     const auto png = declared_image_size(sample_png());
     ASSERT_TRUE(png);
     EXPECT_EQ(png->width, 500u);

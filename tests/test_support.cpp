@@ -13,9 +13,12 @@
 namespace satinflow::test {
 
 CliRun run_cli(const std::string& args, const std::filesystem::path& dir) {
+    return run_shell(std::string(SATINFLOW_CLI) + " " + args, dir);
+}
+
+CliRun run_shell(const std::string& command, const std::filesystem::path& dir) {
     const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd =
-        std::string(SATINFLOW_CLI) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const std::string cmd = command + " >'" + out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

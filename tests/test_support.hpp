@@ -185,6 +185,8 @@ struct CliRun {
 // Runs `satinflow ARGS` through the shell (ARGS quoted as the shell needs),
 // its output captured in files in `dir`.
 CliRun run_cli(const std::string& args, const std::filesystem::path& dir);
+// A shell command line, its output captured the same way.
+CliRun run_shell(const std::string& command, const std::filesystem::path& dir);
 
 // An empty folder of its own under the system's temporary folder.
 std::filesystem::path fresh_temp_dir(const std::string& name);

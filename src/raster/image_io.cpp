@@ -7,6 +7,7 @@
 // return value and the C++ caller turns it into an InputError.
 
 #include "raster/image_io.hpp"
+#include "raster/image_size.hpp"
 
 #include <png.h>
 
@@ -415,14 +416,16 @@ Image load_image(const std::string& path, const LoadOptions& options) {
 
     // A regular file's size is known up front; refuse a huge one before
     // reading it. Reading below is still chunked and bounded, so pipes and
-    // special files work and the limit holds whatever the file is.
+    // special files work and the limit holds whatever the file is; the
+    // header in the first chunk is checked against the pixel limit before
+    // the rest is read.
     std::vector<uint8_t> bytes;
     std::error_code ec;
+    uintmax_t file_size = 0;
     if (std::filesystem::is_regular_file(path, ec)) {
-        uintmax_t file_size = std::filesystem::file_size(path, ec);
-        if (!ec && file_size > kMaxFileBytes)
-            throw InputError("image file is over the 1 GiB limit: " + path);
-        if (!ec) bytes.reserve(size_t(file_size) + 1);
+        file_size = std::filesystem::file_size(path, ec);
+        if (ec) file_size = 0;
+        if (file_size > kMaxFileBytes) throw InputError("image file is over the 1 GiB limit: " + path);
     }
     constexpr size_t kChunk = size_t(1) << 20;
     for (;;) {
@@ -430,6 +433,18 @@ Image load_image(const std::string& path, const LoadOptions& options) {
         bytes.resize(old_size + kChunk);
         size_t got = std::fread(bytes.data() + old_size, 1, kChunk, file.get());
         bytes.resize(old_size + got);
+        if (old_size == 0) {
+            // (Sides of zero or beyond 32 bits are left to the decoder's
+            // own messages.)
+            const auto size =
+                declared_image_size(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+            if (size && size->width > 0 && size->height > 0 && size->width <= UINT32_MAX &&
+                size->height <= UINT32_MAX)
+                check_dimensions(size->width, size->height, options);
+            // Room for the last read of a chunk past the end, so the buffer is
+            // never reallocated (which took twice the file at the peak).
+            if (file_size > bytes.size()) bytes.reserve(size_t(file_size) + kChunk);
+        }
         if (bytes.size() > kMaxFileBytes)
             throw InputError("image file is over the 1 GiB limit: " + path);
         if (got < kChunk) {

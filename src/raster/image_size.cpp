@@ -1,8 +1,8 @@
 // PNG: the IHDR chunk that must follow the signature. PNM: the magic number,
 // then width and height as decimal numbers between whitespace and comments.
-#include "image_size.hpp"
+#include "raster/image_size.hpp"
 
-namespace satinflow::server {
+namespace satinflow {
 namespace {
 
 uint64_t big_endian32(std::string_view d, size_t at) {
@@ -53,4 +53,4 @@ std::optional<ImageSize> declared_image_size(std::string_view d) {
     return std::nullopt;
 }
 
-}  // namespace satinflow::server
+}  // namespace satinflow

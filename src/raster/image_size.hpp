@@ -1,13 +1,14 @@
-// The width and height an uploaded PNG or PNM declares, read from its
-// header before anything is decoded, so an image over the server's pixel
-// limit is refused (413) without allocating for it.
+// The width and height a PNG or PNM file declares, read from its header
+// before anything is decoded, so that an image over a pixel limit is refused
+// (by load_image, and by the server with 413) before the rest of the file is
+// read or anything is allocated for it.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
-namespace satinflow::server {
+namespace satinflow {
 
 struct ImageSize {
     uint64_t width = 0, height = 0;
@@ -17,4 +18,4 @@ struct ImageSize {
 // decoder then says what is wrong with it).
 std::optional<ImageSize> declared_image_size(std::string_view data);
 
-}  // namespace satinflow::server
+}  // namespace satinflow
