@@ -48,7 +48,11 @@ struct StitchOptions {
 };
 
 // The stitch plan of a design, layer by layer (one thread each), in the
-// design's frame.
+// design's frame. For designs as digitize makes them: the work grows with
+// the length of the regions' outlines in pixels, and a design read from a
+// file whose geometry lies far outside its working image (which no command
+// sews today) can ask for billions of points; such a design needs a size
+// check before it is given here (docs/fuzzing.md, open findings).
 StitchPlan sew_design(const Design& design, const StitchOptions& options = {});
 
 }  // namespace satinflow
