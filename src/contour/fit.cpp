@@ -29,12 +29,17 @@ public:
         twice_.reserve(2 * loop.size());
         twice_.insert(twice_.end(), loop.begin(), loop.end());
         twice_.insert(twice_.end(), loop.begin(), loop.end());
+        // A traced contour is 4-connected: its chord-length parameters are
+        // uniform (checked, the loop's closing step included).
+        unit_steps_ = true;
+        for (size_t i = 0; i < loop.size() && unit_steps_; ++i)
+            unit_steps_ = norm2(loop[(i + 1) % loop.size()] - loop[i]) == 1.0;
     }
 
     // Fits the pixels a..b (inclusive, cyclic; a < n, b < a + n).
     const FittedCurve& fit(Span s) {
         span_ = s;
-        fit_ = fit_points(points(), o_.linear, o_.T);
+        fit_points(points(), o_.linear, o_.T, fit_, unit_steps_);
         return fit_;
     }
     // Where to split the current span: the interior pixel farthest from its
@@ -44,7 +49,14 @@ public:
     // Whether every pixel of the current span is within T of the curve (the
     // true, nearest-point distance).
     bool fits() const {
-        return worst_violation(fit_, points(), [&](size_t) { return o_.T; }, true, o_.T).index < 0;
+        // The interior pixel farthest from its curve point first: when a
+        // span does not fit, it is nearly always a pixel that misses.
+        const std::span<const Vec2> pts = points();
+        const int w = fit_.worst;
+        if (w > 0 && fit_.worst_distance2 > o_.T * o_.T &&
+            nearest_point_near(fit_.bezier, pts[size_t(w)], fit_.t[size_t(w)]).distance2 > o_.T * o_.T)
+            return false;
+        return worst_violation(fit_, pts, [&](size_t) { return o_.T; }, true, o_.T).index < 0;
     }
     // Hands over the current fit (fit() must come before the next use).
     FittedCurve take() { return std::move(fit_); }
@@ -58,6 +70,7 @@ private:
 
     ContourFitOptions o_;
     std::vector<Vec2> twice_;
+    bool unit_steps_ = false;
     Span span_;
     FittedCurve fit_;
 };

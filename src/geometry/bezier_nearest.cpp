@@ -283,7 +283,8 @@ bool single_minimum(const std::array<double, 6>& coef) {
 }
 
 // One point's Newton iteration kept inside the bracket [lo, hi] with
-// f(lo) < 0 < f(hi), bisecting whenever a step leaves it.
+// f(lo) < 0 < f(hi), bisecting whenever a step leaves it; it ends when a
+// Newton step is below 1e-13 or the bracket is narrower than that.
 struct NewtonState {
     double lo = 0.0, hi = 1.0, t = 0.0;
     bool done = false;
@@ -298,6 +299,13 @@ struct NewtonState {
             return;
         }
         double next = df > 0 ? t - f / df : 0.5 * (lo + hi);
+        if (df > 0 && std::abs(next - t) < 1e-13) {
+            // Converged. A step this small can round onto the bracket's end
+            // (t itself, just made lo or hi): that is no reason to bisect.
+            if (next >= lo && next <= hi) t = next;
+            done = true;
+            return;
+        }
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
         done = std::abs(next - t) < 1e-13 || hi - lo < 1e-13;
         t = next;
@@ -336,18 +344,60 @@ void newton_terms2(const Bezier& c, Pair qx, Pair qy, Pair t, Pair& f, Pair& df)
     df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
 }
 
-}  // namespace
-
-NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
-    if (!single_minimum(nearest_condition(c, q))) return nearest_point(c, q);
+// Newton's iteration from t0 on the bracket [0, 1]; f(0) < 0 < f(1).
+double newton_root(const Bezier& c, Vec2 q, double t0) {
     NewtonState s(t0);
     for (int iter = 0; iter < kNewtonIterations && !s.done; ++iter) {
         double f, df;
         newton_terms(c, q, s.t, f, df);
         s.step(f, df);
     }
-    const Vec2 p = c.eval(s.t);
-    return NearestPoint{s.t, p, norm2(p - q)};
+    return s.t;
+}
+
+// Whether r is the only root of f in [0, 1], given f(0) < 0 < f(1) and r
+// (close to) a root: f is split at r by de Casteljau, and every coefficient
+// of the left piece but its last (f(r), about zero) is negative and every one
+// of the right piece but its first is positive. Then f < 0 on [0, r) but
+// perhaps one root next to r, and f > 0 on (r, 1] but perhaps one next to r,
+// with one sign change in all: one root. This certifies what a sign count of
+// the whole polynomial cannot when it has spurious changes.
+bool only_root_at(const std::array<double, 6>& coef, double r) {
+    double row[6];
+    for (int k = 0; k < 6; ++k) row[k] = coef[k];
+    const double u = 1.0 - r;
+    double left[5];
+    left[0] = row[0];
+    for (int level = 1; level <= 5; ++level) {
+        for (int k = 0; k + level <= 5; ++k) row[k] = u * row[k] + r * row[k + 1];
+        if (level < 5) left[level] = row[0];
+    }
+    // row[k] is now the right piece's coefficient k (row[0] = f(r)).
+    for (int k = 0; k < 5; ++k)
+        if (!(left[k] < 0)) return false;
+    for (int k = 1; k < 6; ++k)
+        if (!(row[k] > 0)) return false;
+    return true;
+}
+
+// The nearest parameter by Newton's method where f(0) < 0 < f(1) but the
+// coefficients' signs change more than once; the full search where the root
+// found is not certified to be the only one.
+double nearest_parameter_certified(const Bezier& c, Vec2 q, const std::array<double, 6>& coef, double t0) {
+    if (coef[0] < 0 && coef[5] > 0) {
+        const double r = newton_root(c, q, t0);
+        if (only_root_at(coef, r)) return r;
+    }
+    return nearest_point(c, q).t;
+}
+
+}  // namespace
+
+NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
+    const std::array<double, 6> coef = nearest_condition(c, q);
+    const double t = single_minimum(coef) ? newton_root(c, q, t0) : nearest_parameter_certified(c, q, coef, t0);
+    const Vec2 p = c.eval(t);
+    return NearestPoint{t, p, norm2(p - q)};
 }
 
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
@@ -356,8 +406,9 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
     // independent iterations side by side); the others are solved in full.
     size_t pending = SIZE_MAX;
     for (size_t i = 0; i < q.size(); ++i) {
-        if (!single_minimum(nearest_condition(c, q[i]))) {
-            t[i] = nearest_point(c, q[i]).t;
+        const std::array<double, 6> coef = nearest_condition(c, q[i]);
+        if (!single_minimum(coef)) {
+            t[i] = nearest_parameter_certified(c, q[i], coef, t0[i]);
             continue;
         }
         if (pending == SIZE_MAX) {

@@ -46,6 +46,7 @@ double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, Fit
 struct Scratch {
     std::vector<CubicBasis> basis;
     std::vector<Vec2> on, trial_on;  // curve points at the parameters
+    std::vector<double> t2;          // a trial's parameters
 };
 
 Scratch& scratch() {
@@ -53,12 +54,33 @@ Scratch& scratch() {
     return s;
 }
 
+// Chord-length parameters into t; for points a unit apart they are i / (n - 1),
+// the same bits as chord_parameters gives (its sums of ones are exact).
+void start_parameters(std::span<const Vec2> pts, bool unit_steps, std::vector<double>& t) {
+    const size_t n = pts.size();
+    if (!unit_steps || n < 2) {
+        t = chord_parameters(pts);
+        return;
+    }
+    t.resize(n);
+    const double total = double(n - 1);
+    t[0] = 0.0;
+    for (size_t i = 1; i + 1 < n; ++i) t[i] = double(i) / total;
+    t[n - 1] = 1.0;
+}
+
 }  // namespace
 
-FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
-    FittedCurve f;
+void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCurve& f, bool unit_steps) {
+    f.param_error = 0.0;
+    f.worst = -1;
+    f.worst_distance2 = 0.0;
+    f.bezier = Bezier{};
     const size_t n = pts.size();
-    if (n == 0) return f;
+    if (n == 0) {
+        f.t.clear();
+        return;
+    }
     Scratch& sc = scratch();
     sc.on.resize(n);
     if (linear || n < 3) {
@@ -71,18 +93,18 @@ FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
             sc.on[i] = f.bezier.eval(f.t[i]);
         }
         f.param_error = parametric_error(pts, sc.on, f);
-        return f;
+        return;
     }
     sc.basis.resize(n);
     sc.trial_on.resize(n);
-    f.t = chord_parameters(pts);
+    start_parameters(pts, unit_steps, f.t);
     f.bezier = fit_cubic(pts, f.t, sc.basis);
     for (size_t i = 0; i < n; ++i) sc.on[i] = sc.basis[i].point(f.bezier);
     f.param_error = parametric_error(pts, sc.on, f);
     // Reparameterising helps a near miss only: a fit several times worse than
     // the target will be split anyway (Schneider's rule of thumb: 4x).
-    if (f.param_error > 4 * target) return f;
-    std::vector<double> t2;
+    if (f.param_error > 4 * target) return;
+    std::vector<double>& t2 = sc.t2;
     FittedCurve trial;  // the worst point of a trial fit
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
         t2 = f.t;
@@ -99,6 +121,11 @@ FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
         f.worst = trial.worst;
         f.worst_distance2 = trial.worst_distance2;
     }
+}
+
+FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
+    FittedCurve f;
+    fit_points(pts, linear, target, f, false);
     return f;
 }
 

@@ -30,6 +30,11 @@ struct FittedCurve {
 // when the first fit misses it by more than four times.
 FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target);
 
+// The same into f, reusing its buffers. `unit_steps`: consecutive points are
+// exactly one apart (a 4-connected pixel path), so the chord-length
+// parameters are uniform and need no square roots; the result is the same.
+void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCurve& f, bool unit_steps);
+
 struct Violation {
     int index = -1;  // the worst interior point, -1 when none exceeds its tolerance
     double distance = 0.0;
