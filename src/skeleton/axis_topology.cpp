@@ -18,6 +18,9 @@ bool fill_axis_holes(const Mask& shape, int shape_holes, Mask& axis) {
     // Tiny fragments apart from the main axis (a pixel or a few at a concave
     // corner, where two boundary curves meet) are dropped: thinning the whole
     // shape would only hang them on the skeleton as short branches.
+    // Components of the axis that are kept (the largest and every one that
+    // is not a fragment).
+    size_t kept = 0;
     {
         Runs solid = runs_of(axis, true);
         std::vector<uint32_t> parts = label_runs(solid, true);
@@ -29,7 +32,10 @@ bool fill_axis_holes(const Mask& shape, int shape_holes, Mask& axis) {
         for (size_t v : size) largest = std::max(largest, v);
         for (size_t i = 0; i < parts.size(); ++i) {
             const size_t n = size[parts[i]];
-            if (n > kMaxFragment || n * kFragmentRatio > largest) continue;
+            if (n > kMaxFragment || n * kFragmentRatio > largest) {
+                kept += parts[i] == i;  // a component counted at its first run
+                continue;
+            }
             const Run& run = solid.runs[i];
             uint8_t* row = axis.data.data() + size_t(run.y) * axis.width;
             for (int x = run.x0; x <= run.x1; ++x) row[x] = 0;
@@ -60,6 +66,9 @@ bool fill_axis_holes(const Mask& shape, int shape_holes, Mask& axis) {
         for (int x = g.x0; x <= g.x1; ++x) row[x] = 1;
     }
     if (holes != shape_holes) return false;
+    // A filled hole is 4-adjacent to the axis around it, so one component
+    // stays one; several may have become one (a part inside a filled hole).
+    if (kept == 1) return true;
     Runs solid = runs_of(axis, true);
     if (solid.runs.empty()) return false;
     std::vector<uint32_t> parts = label_runs(solid, true);

@@ -115,17 +115,12 @@ uint8_t neighbourhood(const Mask& m, int x, int y) {
 bool is_simple(uint8_t code) { return kSimple[code] != 0; }
 int neighbour_count(uint8_t code) { return kCount[code]; }
 
-void thin_to_one_pixel(Mask& k) {
-    std::vector<int32_t> all;
-    for (int y = 0; y < k.height; ++y) {
-        const uint8_t* row = k.data.data() + size_t(y) * k.width;
-        for (int x = next_pixel(row, 0, k.width, true); x < k.width; x = next_pixel(row, x + 1, k.width, true))
-            all.push_back(y * k.width + x);
-    }
-    thin_to_one_pixel(k, std::move(all));
-}
+namespace {
 
-void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) {
+// The rounds of thin_to_one_pixel over the pixels `live`. `complete`: live
+// holds every set pixel of k (sorted), so the pixels of a next round can be
+// picked from it by a flag instead of being sorted.
+void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
     const int w = k.width, h = k.height;
     // Directional passes (north, south, east, west borders in turn) that
     // remove simple pixels with two or more neighbours, until stable. One side
@@ -145,19 +140,30 @@ void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) {
     // A pixel turned down in pass p is turned down there again as long as
     // its neighbourhood stays the same, so it is not looked at again until a
     // neighbour goes: bit 1 << (p + 1) of its byte records that (the mask's
-    // set pixels are 1, and only nonzero counts for neighbourhoods). Masks
-    // with other values, and a few pixels to look at (not worth the check of
-    // the whole mask), go without the marks.
+    // set pixels are 1, and only nonzero counts for neighbourhoods), and bit
+    // kWoken that a neighbour went in this round. Masks with other values,
+    // and a few pixels to look at (not worth the check of the whole mask),
+    // go without the marks.
+    constexpr uint8_t kWoken = 0x20;
     const bool marks = live.size() >= k.data.size() / 256 && zeros_and_ones(k);
+    complete = complete && marks;
+    const std::vector<int32_t> all = complete ? live : std::vector<int32_t>{};
     std::vector<int32_t> woken;
+    // Every pixel that may carry a mark: the first list and every woken one.
+    std::vector<int32_t> looked_at;
     auto wake = [&](int32_t j) {
-        woken.push_back(j);
-        if (marks) k.data[j] = 1;
+        if (!marks) {
+            woken.push_back(j);
+            return;
+        }
+        if (!(k.data[j] & kWoken) && !complete) woken.push_back(j);
+        k.data[j] = 1 | kWoken;
     };
     bool changed = true;
     while (changed) {
         changed = false;
         woken.clear();
+        if (marks && !complete) looked_at.insert(looked_at.end(), live.begin(), live.end());
         for (int pass = 0; pass < 4; ++pass) {
             const uint8_t turned_down = uint8_t(2u << pass);
             for (auto i : live) {
@@ -181,23 +187,45 @@ void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) {
                 }
             }
         }
-        if (changed) {
-            // The survivors stay sorted; the woken pixels are merged in.
-            size_t n = 0;
-            for (auto i : live)
-                if (k.data[i]) live[n++] = i;
-            live.resize(n);
-            std::sort(woken.begin(), woken.end());
-            woken.erase(std::unique(woken.begin(), woken.end()), woken.end());
-            const size_t mid = live.size();
-            live.insert(live.end(), woken.begin(), woken.end());
-            std::inplace_merge(live.begin(), live.begin() + long(mid), live.end());
-            live.erase(std::unique(live.begin(), live.end()), live.end());
+        if (!changed) break;
+        // A pixel looked at in this round and not woken since was turned
+        // down in every pass for the neighbourhood it still has, and would
+        // be again: only the woken ones that are still set are looked at in
+        // the next round, in raster order.
+        live.clear();
+        if (complete) {
+            for (auto i : all)
+                if (k.data[i] & kWoken) {
+                    k.data[i] &= uint8_t(~kWoken);
+                    live.push_back(i);
+                }
+            continue;
         }
+        std::sort(woken.begin(), woken.end());
+        woken.erase(std::unique(woken.begin(), woken.end()), woken.end());
+        for (auto i : woken)
+            if (k.data[i]) {
+                if (marks) k.data[i] &= uint8_t(~kWoken);
+                live.push_back(i);
+            }
     }
-    if (marks)
-        for (auto i : live) k.data[i] = k.data[i] ? 1 : 0;
+    if (!marks) return;
+    for (auto i : complete ? all : looked_at) k.data[i] = k.data[i] ? 1 : 0;
 }
+
+}  // namespace
+
+void thin_to_one_pixel(Mask& k) {
+    std::vector<int32_t> all;
+    for (int y = 0; y < k.height; ++y) {
+        const uint8_t* row = k.data.data() + size_t(y) * k.width;
+        for (int x = next_pixel(row, 0, k.width, true); x < k.width; x = next_pixel(row, x + 1, k.width, true))
+            all.push_back(y * k.width + x);
+    }
+    thin_rounds(k, std::move(all), true);
+}
+
+void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) { thin_rounds(k, std::move(live), false); }
 
 Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,
                    int shape_holes) {
