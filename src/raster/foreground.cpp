@@ -71,6 +71,11 @@ std::array<int64_t, 3> border_channels(const Image& image, int colour) {
     return {int64_t(key >> 32), int64_t((key >> 16) & 0xFFFF), int64_t(key & 0xFFFF)};
 }
 
+// The three colour samples of a pixel as one integer, for comparing pixels.
+uint64_t colour_bits(const uint16_t* p) {
+    return uint64_t(p[0]) | uint64_t(p[1]) << 16 | uint64_t(p[2]) << 32;
+}
+
 void check_image(const Image& image) {
     if (image.width < 0 || image.height < 0 || image.channels < 1 || image.channels > 4 ||
         image.samples.size() != size_t(image.width) * image.height * image.channels)
@@ -235,7 +240,15 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         const int64_t a = int64_t(lo) - border[0], b = int64_t(hi) - border[0];
         max_distance2 = uint64_t(std::max(a * a, b * b));
     } else {
-        for (size_t i = 0; i < n; ++i) max_distance2 = std::max(max_distance2, distance2(i));
+        // Drawings and paletted images come in runs of one colour: a pixel
+        // like the one before it adds nothing.
+        uint64_t previous = ~uint64_t(0);
+        for (size_t i = 0; i < n; ++i) {
+            const uint64_t key = colour_bits(samples + i * channels);
+            if (key == previous) continue;
+            previous = key;
+            max_distance2 = std::max(max_distance2, distance2(i));
+        }
     }
     const double inv_max = max_distance2 > 0 ? 1.0 / std::sqrt(double(max_distance2)) : 0.0;
     const auto weight = [&](uint64_t d2) { return float(std::min(1.0, std::sqrt(double(d2)) * inv_max)); };
@@ -250,7 +263,21 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i]];
         return out;
     }
-    fill(distance2, cut, invert);
+    if (colour == 1) {
+        fill(distance2, cut, invert);
+        return out;
+    }
+    // Colour: a pixel like the one before it is what that one is.
+    uint64_t previous = ~uint64_t(0);
+    uint8_t previous_value = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const uint64_t key = colour_bits(samples + i * channels);
+        if (key != previous) {
+            previous = key;
+            previous_value = (distance2(i) >= cut) != invert;
+        }
+        mask[i] = previous_value;
+    }
     return out;
 }
 
