@@ -23,6 +23,7 @@
 #include "raster/foreground.hpp"
 #include "raster/image_io.hpp"
 #include "raster/resample.hpp"
+#include "raster/row_divider.hpp"
 #include "satinflow/error.hpp"
 
 namespace fs = std::filesystem;
@@ -1413,4 +1414,29 @@ TEST(RealImages, Mpeg7Silhouettes) {
     }
     std::cout << "[          ] checked " << files << " MPEG-7 images\n";
     EXPECT_GT(files, 0);
+}
+
+TEST(RowDivider, SplitsLikeDivisionAndRemainder) {
+    // Every width's extremes (1, powers of two and their neighbours, the
+    // largest) and random ones, each with indices at the ends of the 32-bit
+    // range, at multiples of the width and next to them, and at random.
+    std::mt19937 rng(97);
+    std::vector<uint32_t> widths = {1, 2, 3, 7, 512, 632, 4096, 65535, 65536, 1u << 31, 0xFFFFFFFFu};
+    for (int k = 0; k < 200; ++k) widths.push_back(1 + rng() % 100000);
+    for (uint32_t w : widths) {
+        const RowDivider divider(w);
+        std::vector<uint32_t> indices = {0, 1, w - 1, w, 0xFFFFFFFFu, 0xFFFFFFFEu, 0x7FFFFFFFu};
+        for (int k = 0; k < 2000; ++k) {
+            const uint32_t i = uint32_t(rng());
+            indices.push_back(i);
+            indices.push_back(i - i % w);
+            indices.push_back(i - i % w - 1);
+        }
+        for (uint32_t i : indices) {
+            uint32_t x = 0, y = 0;
+            divider.split(i, x, y);
+            ASSERT_EQ(x, i % w) << "index " << i << " width " << w;
+            ASSERT_EQ(y, i / w) << "index " << i << " width " << w;
+        }
+    }
 }

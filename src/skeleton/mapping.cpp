@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raster/row_divider.hpp"
+
 namespace satinflow {
 
 namespace {
@@ -45,6 +47,7 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
     // Per skeleton curve, the ranges accumulated for each boundary curve it
     // maps to (slot[boundary curve] indexes `open`, -1 when untouched).
     std::vector<int> slot(shape.boundary_curves.size(), -1);
+    const RowDivider rows(uint32_t(std::max(w, 1)));
     std::vector<std::pair<int, BoundaryMapping>> open;
     for (const auto& sc : shape.curves) {
         const auto& chain = shape.chains[sc.chain];
@@ -75,7 +78,9 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
                     if (f < 0 || curve_of[f] < 0) continue;
                     if (std::find(seen, seen + seen_count, f) != seen + seen_count) continue;
                     seen[seen_count++] = f;
-                    Vec2 fp{double(f % w + shape.origin.x), double(f / w + shape.origin.y)};
+                    uint32_t fx = 0, fy = 0;
+                    rows.split(uint32_t(f), fx, fy);
+                    Vec2 fp{double(int(fx) + shape.origin.x), double(int(fy) + shape.origin.y)};
                     Vec2 v = fp - c;
                     double len = norm(v);
                     if (len < 1e-9) continue;
