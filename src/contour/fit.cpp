@@ -179,8 +179,9 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             nearest_parameters_near(p.bezier, fitter.pixels(a + 1, inner), std::span(f.t).subspan(1, size_t(inner)),
                                     nearest);
         for (int j = a; j < b; ++j) {
-            out.piece_of[j % n] = id;
-            out.t[j % n] = j == a ? 0.0 : nearest[size_t(j - a - 1)];
+            const int at = j < n ? j : j - n;  // j < 2n
+            out.piece_of[at] = id;
+            out.t[at] = j == a ? 0.0 : nearest[size_t(j - a - 1)];
         }
         out.pieces.push_back(p);
     }

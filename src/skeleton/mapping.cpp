@@ -54,7 +54,10 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
         auto& samples = shape.mapping[sc.id];
         samples.reserve(sc.t.size());
         for (size_t k = 0; k < sc.t.size(); ++k) {
-            const Pixel p = chain.pixels[(sc.first + k) % chain.pixels.size()];
+            // (A loop's last curve ends on its first pixel: the index wraps.)
+            size_t at = size_t(sc.first) + k;
+            if (at >= chain.pixels.size()) at -= chain.pixels.size();
+            const Pixel p = chain.pixels[at];
             MappingSample ms;
             ms.t = sc.t[k];
             ms.pixel = p;

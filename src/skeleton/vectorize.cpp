@@ -16,6 +16,8 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
     for (const auto& chain : chains) {
         const int n = int(chain.pixels.size());
         if (n < 2) continue;
+        // A chain index of a span (at most n: a loop closes on its start).
+        const auto wrap = [n](size_t k) { return k < size_t(n) ? k : k - size_t(n); };
         std::vector<Vec2> all(n);
         for (int i = 0; i < n; ++i) all[i] = chain.pixels[i].vec();
         // Spans [a, b] of chain indices, inclusive; a loop closes on its start.
@@ -45,7 +47,7 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
                 // (at least one pixel), never below min(T, 1).
                 Violation v = worst_violation(
                     f, pts,
-                    [&](size_t i) { return std::min(T, std::max(1.0, radius.at(chain.pixels[(a + i) % n]))); },
+                    [&](size_t i) { return std::min(T, std::max(1.0, radius.at(chain.pixels[wrap(size_t(a) + i)]))); },
                     false, std::min(T, 1.0));
                 if (v.index > 0) {
                     stack.push_back({a + v.index, b});
@@ -70,7 +72,7 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
                 double t = i == 0 ? 0.0 : i + 1 == int(pts.size()) ? 1.0 : nearest[size_t(i - 1)];
                 if (i > 0) t = std::max(t, sc.t.back());
                 sc.t.push_back(t);
-                sc.radius.push_back(radius.at(chain.pixels[(a + i) % n]));
+                sc.radius.push_back(radius.at(chain.pixels[wrap(size_t(a + i))]));
             }
             out.push_back(std::move(sc));
         }
