@@ -870,6 +870,43 @@ TEST(Foreground, ThresholdOnLuminance) {
 // decides with floats: the same pixels on random images of every channel
 // count, with few and with many levels (so that the cut falls between
 // samples and on them), alpha varying or not, inverted or not.
+TEST(Foreground, RunsOfOneColourAreMaskedLikeSinglePixels) {
+    // Colour images made of runs (1 to 40 pixels, across rows too) of a few
+    // colours, with and without a constant alpha: the mask, which measures a
+    // run once, equals thresholding every pixel's weight. Runs end at every
+    // position of a 16-byte comparison, and a colour differs from its
+    // neighbour run in one channel only as often as in all.
+    std::mt19937 rng(53);
+    for (int trial = 0; trial < 300; ++trial) {
+        Image img;
+        img.width = 1 + int(rng() % 70);
+        img.height = 1 + int(rng() % 30);
+        img.channels = 3 + int(rng() % 2);
+        std::vector<std::array<uint16_t, 3>> palette(2 + rng() % 5);
+        for (auto& c : palette)
+            for (auto& v : c) v = uint16_t(rng() % 3 * 30000);
+        const size_t n = size_t(img.width) * img.height;
+        img.samples.resize(n * img.channels);
+        std::array<uint16_t, 3> colour = palette[0];
+        for (size_t i = 0; i < n;) {
+            const size_t run = std::min(n - i, size_t(1 + rng() % 40));
+            if (rng() % 2) colour = palette[rng() % palette.size()];
+            else colour[rng() % 3] = uint16_t(rng() % 3 * 30000);  // one channel changes
+            for (size_t k = i; k < i + run; ++k) {
+                for (int c = 0; c < 3; ++c) img.samples[k * img.channels + c] = colour[size_t(c)];
+                if (img.channels == 4) img.samples[k * 4 + 3] = 65535;
+            }
+            i += run;
+        }
+        for (const bool invert : {false, true}) {
+            ForegroundOptions o;
+            o.invert = invert;
+            ASSERT_EQ(foreground_mask(img, o).data, threshold_weight(foreground_weight(img, o)).data)
+                << "trial " << trial << ", " << img.channels << " channels, invert " << invert;
+        }
+    }
+}
+
 TEST(Foreground, MaskIsTheThresholdedWeight) {
     std::mt19937 rng(31);
     for (int trial = 0; trial < 400; ++trial) {

@@ -8,11 +8,17 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "satinflow/error.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace satinflow {
 namespace {
@@ -71,9 +77,30 @@ std::array<int64_t, 3> border_channels(const Image& image, int colour) {
     return {int64_t(key >> 32), int64_t((key >> 16) & 0xFFFF), int64_t(key & 0xFFFF)};
 }
 
-// The three colour samples of a pixel as one integer, for comparing pixels.
-uint64_t colour_bits(const uint16_t* p) {
-    return uint64_t(p[0]) | uint64_t(p[1]) << 16 | uint64_t(p[2]) << 32;
+// One past the last pixel of the run of pixels equal to pixel i (all their
+// samples; pixels of CH samples, n pixels): pixel m equals pixel m + 1 where
+// samples k and k + CH agree for every k of pixel m, so the run ends at the
+// pixel of the first sample that differs from the one CH further on.
+template <size_t CH>
+size_t run_end_of(const uint16_t* s, size_t i, size_t n) {
+    size_t k = i * CH;
+    const size_t last = (n - 1) * CH;  // samples k < last have a sample CH further on
+#if defined(__SSE2__)
+    while (k + 8 <= last) {
+        const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + k));
+        const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + k + CH));
+        const unsigned same = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi16(a, b)));
+        if (same != 0xFFFFu) return (k + size_t(std::countr_zero(~same)) / 2) / CH + 1;
+        k += 8;
+    }
+#endif
+    while (k < last && s[k] == s[k + CH]) ++k;
+    return k / CH + 1;
+}
+
+// The same for 3 or 4 channels (colour, and alpha that does not vary).
+size_t run_end(const uint16_t* samples, size_t i, size_t n, int channels) {
+    return channels == 4 ? run_end_of<4>(samples, i, n) : run_end_of<3>(samples, i, n);
 }
 
 void check_image(const Image& image) {
@@ -240,15 +267,10 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         const int64_t a = int64_t(lo) - border[0], b = int64_t(hi) - border[0];
         max_distance2 = uint64_t(std::max(a * a, b * b));
     } else {
-        // Drawings and paletted images come in runs of one colour: a pixel
-        // like the one before it adds nothing.
-        uint64_t previous = ~uint64_t(0);
-        for (size_t i = 0; i < n; ++i) {
-            const uint64_t key = colour_bits(samples + i * channels);
-            if (key == previous) continue;
-            previous = key;
+        // Drawings and paletted images come in runs of one colour: a run's
+        // pixels after its first add nothing.
+        for (size_t i = 0; i < n; i = run_end(samples, i, n, channels))
             max_distance2 = std::max(max_distance2, distance2(i));
-        }
     }
     const double inv_max = max_distance2 > 0 ? 1.0 / std::sqrt(double(max_distance2)) : 0.0;
     const auto weight = [&](uint64_t d2) { return float(std::min(1.0, std::sqrt(double(d2)) * inv_max)); };
@@ -267,16 +289,11 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         fill(distance2, cut, invert);
         return out;
     }
-    // Colour: a pixel like the one before it is what that one is.
-    uint64_t previous = ~uint64_t(0);
-    uint8_t previous_value = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const uint64_t key = colour_bits(samples + i * channels);
-        if (key != previous) {
-            previous = key;
-            previous_value = (distance2(i) >= cut) != invert;
-        }
-        mask[i] = previous_value;
+    // Colour: a run of one colour is what its first pixel is.
+    for (size_t i = 0; i < n;) {
+        const size_t end = run_end(samples, i, n, channels);
+        std::memset(mask + i, (distance2(i) >= cut) != invert, end - i);
+        i = end;
     }
     return out;
 }
