@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 
 #include "contour/trace.hpp"
 #include "raster/components.hpp"
@@ -249,6 +250,40 @@ TEST(SkeletonGraph, CountsOnHandDrawnShapes) {
     size_t covered = 0;
     for (auto& c : g.chains) covered += c.pixels.size();
     EXPECT_EQ(covered, ring.count());
+}
+
+TEST(SkeletonGraph, RebuiltFromTheLastPixelsAfterRemovalsIsTheSame) {
+    // The skeleton of B, then pixels removed at random (every tenth, then a
+    // third of the rest, ...): a graph built from the workspace's last
+    // pixels equals one built from the whole raster, node for node and
+    // chain for chain.
+    auto r = skeletonize_file((shared_data() / "asolis" / "B.png").string(), default_options());
+    ASSERT_EQ(r.shapes.size(), 1u);
+    const auto& s = r.shapes[0];
+    Mask skel(s.mask.width, s.mask.height);
+    for (auto p : s.skeleton_pixels) skel.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+    GraphWorkspace ws;
+    build_skeleton_graph(skel, &ws);
+    std::mt19937 rng(5);
+    for (int round = 0; round < 6; ++round) {
+        for (auto& v : skel.data)
+            if (v && rng() % 10 < size_t(1 + round)) v = 0;
+        const SkeletonGraph fresh = build_skeleton_graph(skel);
+        const SkeletonGraph reused = build_skeleton_graph(skel, &ws, true);
+        ASSERT_EQ(reused.nodes.size(), fresh.nodes.size()) << "round " << round;
+        ASSERT_EQ(reused.chains.size(), fresh.chains.size()) << "round " << round;
+        for (size_t k = 0; k < fresh.nodes.size(); ++k) {
+            EXPECT_EQ(reused.nodes[k].kind, fresh.nodes[k].kind);
+            EXPECT_EQ(reused.nodes[k].pixels, fresh.nodes[k].pixels);
+            EXPECT_EQ(reused.nodes[k].chains, fresh.nodes[k].chains);
+        }
+        for (size_t k = 0; k < fresh.chains.size(); ++k) {
+            EXPECT_EQ(reused.chains[k].pixels, fresh.chains[k].pixels);
+            EXPECT_EQ(reused.chains[k].from, fresh.chains[k].from);
+            EXPECT_EQ(reused.chains[k].to, fresh.chains[k].to);
+        }
+        EXPECT_GT(fresh.nodes.size() + fresh.chains.size(), 0u) << "round " << round;
+    }
 }
 
 TEST(Skeleton, AuthorsB) {

@@ -64,8 +64,8 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     const int w = skel.width;
     GraphWorkspace local;
     GraphWorkspace* ws = workspace ? workspace : &local;
-    while (true) {
-        SkeletonGraph g = build_skeleton_graph(skel, ws);
+    for (bool first = true;; first = false) {
+        SkeletonGraph g = build_skeleton_graph(skel, ws, !first);
         // Candidate end branches per junction.
         std::vector<std::vector<int>> candidates(g.nodes.size());
         for (auto& c : g.chains) {
@@ -111,6 +111,7 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
     st.sweeps = 1;
     GraphWorkspace local;
     GraphWorkspace* ws = workspace ? workspace : &local;
+    const bool graph_given = graph != nullptr;
     SkeletonGraph g = graph ? std::move(*graph) : build_skeleton_graph(skel, ws);
     std::vector<std::vector<EndBranch>> branches(g.nodes.size());
     for (auto& c : g.chains)
@@ -132,7 +133,9 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
     }
     if (st.branches_removed > 0) {
         thin_to_one_pixel(skel, std::move(touched));
-        if (graph) *graph = build_skeleton_graph(skel, ws);
+        // The workspace holds the pixels of the graph started from when it
+        // built it: here, or the caller's (see pruning.hpp).
+        if (graph) *graph = build_skeleton_graph(skel, ws, !graph_given || workspace);
     } else if (graph) {
         *graph = std::move(g);
     }

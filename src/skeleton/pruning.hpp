@@ -33,7 +33,8 @@ PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2,
 // with at least three branches, its two shortest end branches are removed
 // when both satisfy Eq. 3.5 with scale s (the thesis uses sqrt 2).
 // `graph` (optional) holds the graph of the skeleton on entry, which spares
-// building it, and receives the graph of the skeleton as it is left.
+// building it, and receives the graph of the skeleton as it is left; with
+// both, `workspace` must be the one that graph was built with.
 PruneStats prune_square_ends(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
                              GraphWorkspace* workspace = nullptr, SkeletonGraph* graph = nullptr);
 

@@ -13,7 +13,7 @@ constexpr int kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
 
 }  // namespace
 
-SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
+SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, bool only_removed) {
     const int w = s.width, h = s.height;
     SkeletonGraph g;
     // Skeleton pixels in raster order, known by their slot (their rank in
@@ -24,12 +24,21 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
     if (ws.slot_of.size() != size_t(w) * h) ws.slot_of.assign(size_t(w) * h, -1);
     std::vector<int> pixels;   // per slot: the raster index
     std::vector<Pixel> where;  // per slot: the coordinates
-    for (int y = 0; y < h; ++y) {
-        const uint8_t* row = s.data.data() + size_t(y) * w;
-        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true)) {
-            ws.slot_of[size_t(y) * w + x] = int32_t(pixels.size());
-            pixels.push_back(y * w + x);
-            where.push_back({x, y});
+    if (only_removed && workspace) {
+        for (const int32_t i : ws.pixels) {
+            if (!s.data[size_t(i)]) continue;
+            ws.slot_of[size_t(i)] = int32_t(pixels.size());
+            pixels.push_back(i);
+            where.push_back({i % w, i / w});
+        }
+    } else {
+        for (int y = 0; y < h; ++y) {
+            const uint8_t* row = s.data.data() + size_t(y) * w;
+            for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true)) {
+                ws.slot_of[size_t(y) * w + x] = int32_t(pixels.size());
+                pixels.push_back(y * w + x);
+                where.push_back({x, y});
+            }
         }
     }
     const int n_pixels = int(pixels.size());
@@ -202,6 +211,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace) {
         add_chain(std::move(loop), -1, -1);
     }
     for (int i : pixels) ws.slot_of[i] = -1;
+    ws.pixels.assign(pixels.begin(), pixels.end());
     return g;
 }
 

@@ -22,10 +22,14 @@ struct SkeletonGraph {
 // allocated once; every build leaves it clean (all -1).
 struct GraphWorkspace {
     std::vector<int32_t> slot_of;
+    std::vector<int32_t> pixels;  // the last graph's pixels (raster indices, in raster order)
 };
 
 // `skeleton` must be thin (as made by thin_skeleton). An isolated pixel is an
-// end node without chains.
-SkeletonGraph build_skeleton_graph(const Mask& skeleton, GraphWorkspace* workspace = nullptr);
+// end node without chains. `only_removed`: pixels were only removed since the
+// last graph built with this workspace (as pruning does), so only that
+// graph's pixels are looked at, not the whole raster.
+SkeletonGraph build_skeleton_graph(const Mask& skeleton, GraphWorkspace* workspace = nullptr,
+                                   bool only_removed = false);
 
 }  // namespace satinflow
