@@ -275,18 +275,19 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
     const double inv_max = max_distance2 > 0 ? 1.0 / std::sqrt(double(max_distance2)) : 0.0;
     const auto weight = [&](uint64_t d2) { return float(std::min(1.0, std::sqrt(double(d2)) * inv_max)); };
     const uint64_t cut = first_true(max_distance2, [&](uint64_t d2) { return is_shape(weight(d2), invert) != invert; });
-    if (colour == 1 && channels == 1) {
-        // The cut as a band of samples round the border colour.
+    if (colour == 1) {
+        // Grey (with an alpha that does not vary, or none): the cut as a band
+        // of samples round the border colour.
         uint8_t table[65536];
         for (int v = 0; v < 65536; ++v) {
             const int64_t d = v - border[0];
             table[v] = (uint64_t(d * d) >= cut) != invert;
         }
-        for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i]];
-        return out;
-    }
-    if (colour == 1) {
-        fill(distance2, cut, invert);
+        if (channels == 1) {
+            for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i]];
+        } else {
+            for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i * channels]];
+        }
         return out;
     }
     // Colour: a run of one colour is what its first pixel is.
