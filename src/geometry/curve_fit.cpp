@@ -1,6 +1,7 @@
 #include "geometry/curve_fit.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "geometry/bezier_fit.hpp"
 
@@ -58,14 +59,16 @@ Scratch& scratch() {
 // the same bits as chord_parameters gives (its sums of ones are exact).
 void start_parameters(std::span<const Vec2> pts, bool unit_steps, std::vector<double>& t) {
     const size_t n = pts.size();
-    if (!unit_steps || n < 2) {
+    if (!unit_steps || n < 2 || n - 1 > size_t(std::numeric_limits<int>::max())) {
         t = chord_parameters(pts);
         return;
     }
     t.resize(n);
     const double total = double(n - 1);
     t[0] = 0.0;
-    for (size_t i = 1; i + 1 < n; ++i) t[i] = double(i) / total;
+    // (A 32-bit counter converts to double two at a time.)
+    const int inner_end = int(n - 1);
+    for (int i = 1; i < inner_end; ++i) t[size_t(i)] = double(i) / total;
     t[n - 1] = 1.0;
 }
 
@@ -109,7 +112,12 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
         t2 = f.t;
         for (size_t i = 1; i + 1 < n; ++i) t2[i] = newton_step(f.bezier, pts[i], t2[i], sc.on[i]);
-        for (size_t i = 1; i + 1 < n; ++i) t2[i] = std::max(t2[i], t2[i - 1]);
+        // Kept nondecreasing, the running maximum in a register.
+        double running = t2[0];
+        for (size_t i = 1; i + 1 < n; ++i) {
+            running = std::max(t2[i], running);
+            t2[i] = running;
+        }
         Bezier c = fit_cubic(pts, t2, sc.basis);
         for (size_t i = 0; i < n; ++i) sc.trial_on[i] = sc.basis[i].point(c);
         double e = parametric_error(pts, sc.trial_on, trial);
