@@ -385,18 +385,21 @@ TEST_F(ServerTest, HealthAnswers) {
 TEST_F(ServerTest, SixteenConcurrentUploadsAreAllAnswered) {
     const std::string png = sample_png();
     std::vector<int> status(16, -1);
-    std::vector<std::string> ids(16);
+    std::vector<std::string> ids(16), errors(16);
     std::vector<std::thread> threads;
     for (int i = 0; i < 16; ++i)
         threads.emplace_back([&, i] {
             auto c = client(port());
             const auto r = upload(*c, png, "B.png");
-            if (!r) return;
+            if (!r) {
+                errors[i] = httplib::to_string(r.error());
+                return;
+            }
             status[i] = r->status;
             if (r->status == 200) ids[i] = json::parse(r->body).value("id", "");
         });
     for (auto& t : threads) t.join();
-    for (int i = 0; i < 16; ++i) EXPECT_EQ(status[i], 200) << i;
+    for (int i = 0; i < 16; ++i) EXPECT_EQ(status[i], 200) << "upload " << i << ": " << errors[i];
     std::sort(ids.begin(), ids.end());
     EXPECT_EQ(std::unique(ids.begin(), ids.end()), ids.end());
     auto c = client(port());
