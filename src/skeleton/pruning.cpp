@@ -65,6 +65,8 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     GraphWorkspace local;
     GraphWorkspace* ws = workspace ? workspace : &local;
     for (bool first = true;; first = false) {
+        // Sweeps only remove pixels: after the first, only those of the
+        // last graph are looked at.
         SkeletonGraph g = build_skeleton_graph(skel, ws, !first);
         // Candidate end branches per junction.
         std::vector<std::vector<int>> candidates(g.nodes.size());
@@ -111,7 +113,6 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
     st.sweeps = 1;
     GraphWorkspace local;
     GraphWorkspace* ws = workspace ? workspace : &local;
-    const bool graph_given = graph != nullptr;
     SkeletonGraph g = graph ? std::move(*graph) : build_skeleton_graph(skel, ws);
     std::vector<std::vector<EndBranch>> branches(g.nodes.size());
     for (auto& c : g.chains)
@@ -133,9 +134,7 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
     }
     if (st.branches_removed > 0) {
         thin_to_one_pixel(skel, std::move(touched));
-        // The workspace holds the pixels of the graph started from when it
-        // built it: here, or the caller's (see pruning.hpp).
-        if (graph) *graph = build_skeleton_graph(skel, ws, !graph_given || workspace);
+        if (graph) *graph = build_skeleton_graph(skel, ws, true);
     } else if (graph) {
         *graph = std::move(g);
     }

@@ -24,7 +24,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     if (ws.slot_of.size() != size_t(w) * h) ws.slot_of.assign(size_t(w) * h, -1);
     std::vector<int> pixels;   // per slot: the raster index
     std::vector<Pixel> where;  // per slot: the coordinates
-    if (only_removed && workspace) {
+    if (only_removed && workspace && ws.has_pixels) {
         for (const int32_t i : ws.pixels) {
             if (!s.data[size_t(i)]) continue;
             ws.slot_of[size_t(i)] = int32_t(pixels.size());
@@ -212,6 +212,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     }
     for (int i : pixels) ws.slot_of[i] = -1;
     ws.pixels.assign(pixels.begin(), pixels.end());
+    ws.has_pixels = true;
     return g;
 }
 

@@ -23,12 +23,14 @@ struct SkeletonGraph {
 struct GraphWorkspace {
     std::vector<int32_t> slot_of;
     std::vector<int32_t> pixels;  // the last graph's pixels (raster indices, in raster order)
+    bool has_pixels = false;      // whether a graph was built with this workspace
 };
 
 // `skeleton` must be thin (as made by thin_skeleton). An isolated pixel is an
 // end node without chains. `only_removed`: pixels were only removed since the
 // last graph built with this workspace (as pruning does), so only that
-// graph's pixels are looked at, not the whole raster.
+// graph's pixels are looked at, not the whole raster; a workspace that has
+// built no graph yet scans the raster.
 SkeletonGraph build_skeleton_graph(const Mask& skeleton, GraphWorkspace* workspace = nullptr,
                                    bool only_removed = false);
 
