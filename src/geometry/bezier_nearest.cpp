@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "geometry/lanes.hpp"
+
 namespace satinflow {
 namespace {
 
@@ -324,7 +326,6 @@ void newton_terms(const Bezier& c, Vec2 q, double t, double& f, double& df) {
 // The same for two points at once, lane by lane: every lane does the same
 // operations in the same order as newton_terms (Bezier::eval, derivative and
 // second_derivative written out), so its results are the same bits.
-typedef double Pair __attribute__((vector_size(16)));
 
 void newton_terms2(const Bezier& c, Pair qx, Pair qy, Pair t, Pair& f, Pair& df) {
     const Pair u = 1.0 - t;

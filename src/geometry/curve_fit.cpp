@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "geometry/bezier_fit.hpp"
+#include "geometry/lanes.hpp"
 
 namespace satinflow {
 namespace {
@@ -17,17 +18,74 @@ double newton_step(const Bezier& c, Vec2 p, double t, Vec2 at) {
     return std::clamp(t - f / df, 0.0, 1.0);
 }
 
+// newton_step for the interior points 1..n-2 of a fit, two at a time lane by
+// lane where it can (Bezier::derivative and second_derivative written out,
+// std::clamp as min(max(.)), in the same order: the same bits). `on` holds
+// the curve points C(t_i).
+void newton_steps(const Bezier& c, std::span<const Vec2> pts, std::span<const Vec2> on, std::vector<double>& t) {
+    const size_t n = pts.size();
+    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
+    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
+    const Pair zero = {0.0, 0.0}, one = {1.0, 1.0}, tiny = {1e-12, 1e-12};
+    size_t i = 1;
+    for (; i + 2 < n; i += 2) {
+        const Pair tt = {t[i], t[i + 1]};
+        const Pair u = 1.0 - tt;
+        const Pair w0 = 3.0 * u * u, w1 = 6.0 * u * tt, w2 = 3.0 * tt * tt;
+        const Pair d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
+        const Pair d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
+        const Pair v0 = 6.0 * (1.0 - tt), v1 = 6.0 * tt;
+        const Pair d2x = s0.x * v0 + s1.x * v1;
+        const Pair d2y = s0.y * v0 + s1.y * v1;
+        const Pair dx = xs(on[i], on[i + 1]) - xs(pts[i], pts[i + 1]);
+        const Pair dy = ys(on[i], on[i + 1]) - ys(pts[i], pts[i + 1]);
+        const Pair f = dx * d1x + dy * d1y;
+        const Pair df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+        Pair next = tt - f / df;
+        next = next < zero ? zero : next;
+        next = one < next ? one : next;
+        const auto flat = (df < tiny) & (df > -tiny);  // |df| < 1e-12
+        const Pair r = flat ? tt : next;
+        t[i] = r[0];
+        t[i + 1] = r[1];
+    }
+    for (; i + 1 < n; ++i) t[i] = newton_step(c, pts[i], t[i], on[i]);
+}
+
 // The parametric error max |p_i - C(t_i)| from the curve's points C(t_i);
-// records the worst interior point in f.
+// records the worst interior point in f. The interior points go two at a
+// time, the even and the odd ones in a lane each (the maximum does not depend
+// on the order, and each lane keeps its first worst point; the ends are taken
+// last).
 double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, FittedCurve& f) {
     const size_t n = pts.size();
-    // (The maximum does not depend on the order: the ends are taken last.)
-    double e = 0;
+    auto d2_at = [&](size_t i) { return norm2(pts[i] - on[i]); };
+    Pair e2 = {0.0, 0.0}, best2 = {-1.0, -1.0}, worst2 = {-1.0, -1.0}, index2 = {1.0, 2.0};
+    auto nan2 = best2 != best2;  // all false
+    size_t i = 1;
+    for (; i + 2 < n; i += 2) {
+        const Pair dx = xs(pts[i], pts[i + 1]) - xs(on[i], on[i + 1]);
+        const Pair dy = ys(pts[i], pts[i + 1]) - ys(on[i], on[i + 1]);
+        const Pair d = dx * dx + dy * dy;
+        e2 = e2 < d ? d : e2;  // std::max(e, d)
+        const auto better = d > best2;
+        best2 = better ? d : best2;
+        worst2 = better ? index2 : worst2;
+        nan2 |= d != d;
+        index2 += 2.0;
+    }
+    double e = std::max(e2[0], e2[1]);
     int worst = -1;
     double best = -1;
-    bool nan = false;
-    for (size_t i = 1; i + 1 < n; ++i) {
-        const double d = norm2(pts[i] - on[i]);
+    for (int lane = 0; lane < 2; ++lane) {
+        if (best2[lane] > best || (best2[lane] == best && worst2[lane] >= 0 && worst2[lane] < worst)) {
+            best = best2[lane];
+            worst = int(worst2[lane]);
+        }
+    }
+    bool nan = nan2[0] || nan2[1];
+    for (; i + 1 < n; ++i) {
+        const double d = d2_at(i);
         e = std::max(e, d);
         if (d > best) {
             best = d;
@@ -36,8 +94,8 @@ double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, Fit
             nan = true;
         }
     }
-    e = std::max(e, norm2(pts[0] - on[0]));
-    if (n > 1) e = std::max(e, norm2(pts[n - 1] - on[n - 1]));
+    e = std::max(e, d2_at(0));
+    if (n > 1) e = std::max(e, d2_at(n - 1));
     f.worst = worst;
     f.worst_distance2 = nan ? std::nan("") : worst < 0 ? 0.0 : best;
     return std::sqrt(e);
@@ -111,7 +169,7 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
     FittedCurve trial;  // the worst point of a trial fit
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
         t2 = f.t;
-        for (size_t i = 1; i + 1 < n; ++i) t2[i] = newton_step(f.bezier, pts[i], t2[i], sc.on[i]);
+        newton_steps(f.bezier, pts, sc.on, t2);
         // Kept nondecreasing, the running maximum in a register.
         double running = t2[0];
         for (size_t i = 1; i + 1 < n; ++i) {

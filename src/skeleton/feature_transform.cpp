@@ -77,18 +77,22 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
                 g2[x0 - 1] = 0;
                 cols.push_back(x0 - 1);
             }
-            // A column whose background is vertically farther than every
-            // pixel of the run is from the run's ends is beaten by an end
-            // everywhere in the run (and beyond it, by the end in between),
-            // so it never is a feature (the lower envelope's winner at any x
-            // is the leftmost of the lowest parabolas there).
-            const int64_t len = x - x0;
-            const int64_t reach = x0 > 0 && x < w ? (len + 1) / 2 : len;
-            const int64_t reach2 = x0 > 0 || x < w ? reach * reach : INT64_MAX;
+            // A column is a feature somewhere only where its parabola is
+            // lowest (the lower envelope's winner at any x is the leftmost of
+            // the lowest parabolas there). The background ends L = x0 - 1
+            // and R = x of the run bound the envelope by D(x)^2, D(x) the
+            // distance to the nearer end, so column u can be lowest only if
+            // g(u)^2 <= max_x D(x)^2 - (x - u)^2, which is (u - L)(R - u)
+            // (reached at the run's middle). With one end only, the maximum
+            // is at the far end of the run (the image border); with none,
+            // every column stays. Beyond the run the end in between wins.
+            const int64_t L = x0 - 1, R = x;
             for (int u = x0; u < x; ++u) {
                 if (r[u] < 0) continue;
                 const int64_t d = y - r[u];
-                if (d * d > reach2) continue;
+                const int64_t bound = x0 > 0 ? (x < w ? (u - L) * (R - u) : (u - L) * (2 * int64_t(w) - 2 - L - u))
+                                             : (x < w ? (R - u) * (R + u) : INT64_MAX);
+                if (d * d > bound) continue;
                 g2[u] = d * d;
                 cols.push_back(u);
             }
@@ -112,33 +116,53 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
         // than a 64-bit integer division).
         auto sep = [&](int i, int u) {
             const int64_t num = int64_t(u) * u - int64_t(i) * i + g2[u] - g2[i];
+            // Neighbouring columns (the common case) divide by 2: a shift,
+            // which floors.
+            if (u - i == 1) return num >> 1;
             const double qd = double(num) / double(2 * int64_t(u - i));
             int64_t q = int64_t(qd);
             if (double(q) > qd) --q;
             return q;
         };
+        // The stack of segments: 0..q-1 in s, t, ft; the top one (q) in
+        // registers, which is what the next column is tested against.
         int q = 0;
-        s[0] = cols[0];
-        t[0] = 0;
-        ft[0] = f(0, cols[0]);
+        int top_s = cols[0];
+        int64_t top_t = 0, top_ft = f(0, cols[0]);
         for (size_t k = 1; k < cols.size(); ++k) {
-            int u = cols[k];
-            while (q >= 0 && ft[q] > f(t[q], u)) --q;
-            if (q < 0) {
-                q = 0;
-                s[0] = u;
-                t[0] = 0;
-                ft[0] = f(0, u);
-            } else {
-                int64_t wpos = 1 + sep(s[q], u);
-                if (wpos < w) {
-                    ++q;
-                    s[q] = u;
-                    t[q] = int(wpos);
-                    ft[q] = f(t[q], u);
+            const int u = cols[k];
+            const int64_t gu = g2[u];
+            bool emptied = false;
+            while (top_ft > (top_t - u) * (top_t - u) + gu) {
+                if (q == 0) {
+                    emptied = true;
+                    break;
                 }
+                --q;
+                top_s = s[q];
+                top_t = t[q];
+                top_ft = ft[q];
+            }
+            if (emptied) {
+                top_s = u;
+                top_t = 0;
+                top_ft = int64_t(u) * u + gu;
+                continue;
+            }
+            const int64_t wpos = 1 + sep(top_s, u);
+            if (wpos < w) {
+                s[q] = top_s;
+                t[q] = int(top_t);
+                ft[q] = top_ft;
+                ++q;
+                top_s = u;
+                top_t = wpos;
+                top_ft = (wpos - u) * (wpos - u) + gu;
             }
         }
+        s[q] = top_s;
+        t[q] = int(top_t);
+        ft[q] = top_ft;
         // The shape pixels from right to left, the envelope's segment found
         // by walking down from its last one; each segment's stretch of a run
         // at once.

@@ -1,0 +1,17 @@
+// Two doubles side by side (GCC's vector extension; SSE2 on x86-64): the
+// hot per-point loops of the curve fits run two points at once, each lane
+// doing the same operations in the same order as the scalar code, so the
+// results are the same bits.
+#pragma once
+
+#include "satinflow/geometry.hpp"
+
+namespace satinflow {
+
+typedef double Pair __attribute__((vector_size(16)));
+
+// The x and the y coordinates of two points.
+inline Pair xs(Vec2 a, Vec2 b) { return Pair{a.x, b.x}; }
+inline Pair ys(Vec2 a, Vec2 b) { return Pair{a.y, b.y}; }
+
+}  // namespace satinflow
