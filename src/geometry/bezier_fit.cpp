@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "geometry/lanes.hpp"
+
 namespace satinflow {
 
 std::vector<double> chord_parameters(std::span<const Vec2> pts) {
@@ -26,21 +28,26 @@ std::vector<double> chord_parameters(std::span<const Vec2> pts) {
 
 namespace {
 
-// The least-squares solve over the points' bases.
+// The least-squares solve over the points' bases. The sums run in point
+// order; x and y (and the two diagonal terms) side by side in a lane each,
+// which keeps every sum's order and so its bits.
 Bezier solve_cubic(std::span<const Vec2> pts, std::span<const CubicBasis> basis) {
     const Vec2 p0 = pts.front();
     const Vec2 p3 = pts.back();
-    double a1 = 0.0, a2 = 0.0, a12 = 0.0;
-    Vec2 c1, c2;
+    const Pair q0 = {p0.x, p0.y}, q3 = {p3.x, p3.y};
+    Pair diag = {0.0, 0.0}, s1 = {0.0, 0.0}, s2 = {0.0, 0.0};
+    double a12 = 0.0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
         const double b0 = basis[i].b0, b1 = basis[i].b1, b2 = basis[i].b2, b3 = basis[i].b3;
-        const Vec2 r = pts[i] - p0 * b0 - p3 * b3;  // residual the inner points must explain
-        a1 += b1 * b1;
-        a2 += b2 * b2;
+        const Pair r = Pair{pts[i].x, pts[i].y} - q0 * b0 - q3 * b3;  // residual the inner points must explain
+        const Pair b12 = {b1, b2};
+        diag += b12 * b12;
         a12 += b1 * b2;
-        c1 += r * b1;
-        c2 += r * b2;
+        s1 += r * b1;
+        s2 += r * b2;
     }
+    const double a1 = diag[0], a2 = diag[1];
+    const Vec2 c1{s1[0], s1[1]}, c2{s2[0], s2[1]};
     const double scale = a1 * a2;
     const double det = scale - a12 * a12;
     if (!(scale > 0.0) || !(std::fabs(det) >= 1e-12 * scale)) return Bezier::line(p0, p3);
