@@ -16,6 +16,32 @@ option(SATINFLOW_BENCH "Build the benchmarks" ON)
 option(SATINFLOW_FUZZ "Build the libFuzzer harnesses (clang; implies SATINFLOW_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# No fused multiply-adds: every build computes the same bits whatever the
+# instruction set, so the outputs are byte-identical across builds.
+add_compile_options(-ffp-contract=off)
+# Instruction set. auto: x86-64-v3 (AVX2, FMA, BMI2; two to four doubles a
+# vector instruction) when the machine that builds has it, the compiler's
+# default otherwise; default: the compiler's default; anything else is
+# passed to -march (the binaries then need such a processor).
+set(SATINFLOW_ARCH "auto" CACHE STRING "Instruction set: auto, default or an -march value")
+set(SATINFLOW_MARCH "")
+if(SATINFLOW_ARCH STREQUAL "auto")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCOMPILING)
+    try_run(SATINFLOW_V3_RUN SATINFLOW_V3_COMPILE ${CMAKE_BINARY_DIR}/cpu_check
+            ${CMAKE_SOURCE_DIR}/cmake/cpu_has_x86_64_v3.cpp)
+    if(SATINFLOW_V3_COMPILE AND SATINFLOW_V3_RUN EQUAL 0)
+      set(SATINFLOW_MARCH x86-64-v3)
+    endif()
+  endif()
+elseif(NOT SATINFLOW_ARCH STREQUAL "default")
+  set(SATINFLOW_MARCH ${SATINFLOW_ARCH})
+endif()
+if(SATINFLOW_MARCH)
+  add_compile_options(-march=${SATINFLOW_MARCH})
+  message(STATUS "satinflow: -march=${SATINFLOW_MARCH}")
+else()
+  message(STATUS "satinflow: the compiler's default instruction set")
+endif()
 if(SATINFLOW_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SATINFLOW_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++-14")
