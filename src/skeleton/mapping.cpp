@@ -58,6 +58,24 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
             size_t at = size_t(sc.first) + k;
             if (at >= chain.pixels.size()) at -= chain.pixels.size();
             const Pixel p = chain.pixels[at];
+            {
+                // The feature rows around a pixel some steps ahead are
+                // fetched now: the feature array is crop-sized and no longer
+                // in cache, and a chain turns too often for the hardware to
+                // guess.
+                size_t ahead = at + 12;
+                if (ahead >= chain.pixels.size()) ahead -= chain.pixels.size();
+                if (ahead < chain.pixels.size()) {
+                    const Pixel a = chain.pixels[ahead];
+                    const int ax = a.x - shape.origin.x, ay = a.y - shape.origin.y;
+                    if (ax >= 1 && ay >= 1 && ax + 1 < w && ay + 1 < h) {
+                        const int32_t* f = shape.feature.data() + size_t(ay) * w + ax;
+                        __builtin_prefetch(f - w);
+                        __builtin_prefetch(f);
+                        __builtin_prefetch(f + w);
+                    }
+                }
+            }
             MappingSample ms;
             ms.t = sc.t[k];
             ms.pixel = p;
@@ -69,32 +87,45 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
             // each side the most perpendicular one. Neighbours often share a
             // feature point, which is weighed once (again it would change
             // nothing: only a strictly better candidate wins).
-            double best_left = -1, best_right = -1;
             const int lx = p.x - shape.origin.x, ly = p.y - shape.origin.y;
-            int seen[9];
-            int seen_count = 0;
-            for (int dy = -1; dy <= 1 && tan2 >= 1e-12; ++dy) {
-                for (int dx = -1; dx <= 1; ++dx) {
-                    int x = lx + dx, y = ly + dy;
-                    if (x < 0 || y < 0 || x >= w || y >= h) continue;
-                    int f = shape.feature[size_t(y) * w + x];
-                    if (f < 0 || curve_of[f] < 0) continue;
-                    if (std::find(seen, seen + seen_count, f) != seen + seen_count) continue;
-                    seen[seen_count++] = f;
-                    uint32_t fx = 0, fy = 0;
-                    rows.split(uint32_t(f), fx, fy);
-                    Vec2 fp{double(int(fx) + shape.origin.x), double(int(fy) + shape.origin.y)};
-                    Vec2 v = fp - c;
-                    double len = norm(v);
-                    if (len < 1e-9) continue;
-                    double side = cross(tan, v) / (len * tan_len);
-                    // y points down: a negative cross product is on the left.
-                    // The parameter q is looked up once a side is chosen.
-                    FeaturePoint pt{fp, f, 0.0};
-                    if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
-                    if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
+            // Every candidate is a traced pixel (a background pixel nearest
+            // to a shape pixel is 4-adjacent to the shape, and a neighbour
+            // of the skeleton is shape or touches it), so its curve ID is
+            // looked up only once it is chosen; a chosen one without an ID
+            // (which cannot happen for a traced crop) sends the sample
+            // through again with every candidate checked.
+            auto choose = [&](bool check_curves) {
+                ms.left.reset();
+                ms.right.reset();
+                double best_left = -1, best_right = -1;
+                int seen[9];
+                int seen_count = 0;
+                for (int dy = -1; dy <= 1 && tan2 >= 1e-12; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        int x = lx + dx, y = ly + dy;
+                        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+                        int f = shape.feature[size_t(y) * w + x];
+                        if (f < 0 || (check_curves && curve_of[f] < 0)) continue;
+                        if (std::find(seen, seen + seen_count, f) != seen + seen_count) continue;
+                        seen[seen_count++] = f;
+                        uint32_t fx = 0, fy = 0;
+                        rows.split(uint32_t(f), fx, fy);
+                        Vec2 fp{double(int(fx) + shape.origin.x), double(int(fy) + shape.origin.y)};
+                        Vec2 v = fp - c;
+                        double len = norm(v);
+                        if (len < 1e-9) continue;
+                        double side = cross(tan, v) / (len * tan_len);
+                        // y points down: a negative cross product is on the left.
+                        // The parameter q is looked up once a side is chosen.
+                        FeaturePoint pt{fp, f, 0.0};
+                        if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
+                        if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
+                    }
                 }
-            }
+            };
+            choose(false);
+            if ((ms.left && curve_of[ms.left->curve] < 0) || (ms.right && curve_of[ms.right->curve] < 0))
+                choose(true);
             for (auto* side : {&ms.left, &ms.right}) {
                 if (!*side) continue;
                 const int32_t f = (*side)->curve;  // the crop index, until here
