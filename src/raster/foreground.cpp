@@ -13,6 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "satinflow/error.hpp"
 
@@ -260,10 +261,14 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
     if (colour == 1) {
         // Grey: the farthest sample is the smallest or the largest.
         uint16_t lo = 65535, hi = 0;
-        for (size_t i = 0; i < n; ++i) {
-            const uint16_t v = samples[i * channels];
-            lo = std::min(lo, v), hi = std::max(hi, v);
-        }
+        const auto extremes = [&](auto step) {  // a constant stride runs on vectors
+            for (size_t i = 0; i < n; ++i) {
+                const uint16_t v = samples[i * step];
+                lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+        };
+        if (channels == 1) extremes(std::integral_constant<size_t, 1>());
+        else extremes(std::integral_constant<size_t, 2>());  // grey and alpha
         const int64_t a = int64_t(lo) - border[0], b = int64_t(hi) - border[0];
         max_distance2 = uint64_t(std::max(a * a, b * b));
     } else {
@@ -276,17 +281,26 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
     const auto weight = [&](uint64_t d2) { return float(std::min(1.0, std::sqrt(double(d2)) * inv_max)); };
     const uint64_t cut = first_true(max_distance2, [&](uint64_t d2) { return is_shape(weight(d2), invert) != invert; });
     if (colour == 1) {
-        // Grey (with an alpha that does not vary, or none): the cut as a band
-        // of samples round the border colour.
-        uint8_t table[65536];
+        // Grey (with an alpha that does not vary, or none): the samples whose
+        // squared distance to the border colour is under the cut form one
+        // band [a, z] round it (a = 1, z = 0 when there are none), so a
+        // pixel is decided by two comparisons, many at a time.
+        int a = 1, z = 0;
         for (int v = 0; v < 65536; ++v) {
             const int64_t d = v - border[0];
-            table[v] = (uint64_t(d * d) >= cut) != invert;
+            if (uint64_t(d * d) >= cut) continue;
+            if (a > z) a = v;
+            z = v;
         }
+        const uint16_t lo = uint16_t(a), hi = uint16_t(z);
+        const uint8_t flip = invert;
         if (channels == 1) {
-            for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i]];
+            for (size_t i = 0; i < n; ++i) mask[i] = uint8_t((samples[i] < lo) | (samples[i] > hi)) ^ flip;
         } else {
-            for (size_t i = 0; i < n; ++i) mask[i] = table[samples[i * channels]];
+            for (size_t i = 0; i < n; ++i) {
+                const uint16_t v = samples[i * channels];
+                mask[i] = uint8_t((v < lo) | (v > hi)) ^ flip;
+            }
         }
         return out;
     }
