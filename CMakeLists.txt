@@ -19,6 +19,9 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # No fused multiply-adds: every build computes the same bits whatever the
 # instruction set, so the outputs are byte-identical across builds.
 add_compile_options(-ffp-contract=off)
+# Math functions need not set errno (nothing reads it after them), so square
+# roots run inline and on vectors; no result changes.
+add_compile_options(-fno-math-errno)
 # Instruction set. auto: x86-64-v3 (AVX2, FMA, BMI2; two to four doubles a
 # vector instruction) when the machine that builds has it, the compiler's
 # default otherwise; default: the compiler's default; anything else is

@@ -241,6 +241,10 @@ TEST(Reconstruction, EqualsBruteForce) {
         Mask shape = random_mask(w, h, 0.85, unsigned(k));
         Mask skel = random_mask(w, h, 0.05, unsigned(k + 1000));
         for (int x = 0; x < w; ++x) shape.at(x, 0) = shape.at(x, h - 1) = 0;
+        // Every other mask framed by background on all four sides (the
+        // unclamped path), the others touching the left or right edge.
+        if (k % 2)
+            for (int y = 0; y < h; ++y) shape.at(0, y) = shape.at(w - 1, y) = 0;
         for (size_t i = 0; i < skel.data.size(); ++i) skel.data[i] &= shape.data[i];
         std::vector<int32_t> d2;
         feature_transform(shape, &d2);

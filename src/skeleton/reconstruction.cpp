@@ -4,60 +4,96 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "raster/runs.hpp"
 
 namespace satinflow {
+namespace {
 
-double reconstruction_error(const Mask& shape, const Mask& skeleton,
-                            const std::vector<int32_t>& distance2) {
+// Whether every pixel of the mask's outermost rows and columns is background.
+bool framed(const Mask& m) {
+    const int w = m.width, h = m.height;
+    if (w < 3 || h < 3) return false;
+    const uint8_t* first = m.data.data();
+    const uint8_t* last = first + size_t(h - 1) * w;
+    if (next_pixel(first, 0, w, true) < w || next_pixel(last, 0, w, true) < w) return false;
+    for (int y = 1; y + 1 < h; ++y)
+        if (m.data[size_t(y) * w] || m.data[size_t(y) * w + w - 1]) return false;
+    return true;
+}
+
+// Counter: the difference array's element. `Framed`: the shape has a frame
+// of background, so no disk reaches the crop's edge (a disk holds no
+// background pixel) and its intervals need no clamping.
+template <class Counter, bool Framed>
+double error_of(const Mask& shape, const Mask& skeleton, const std::vector<int32_t>& distance2) {
     const int w = shape.width, h = shape.height;
     const size_t stride = size_t(w) + 1;
-    std::vector<int32_t> diff(stride * h, 0);
+    std::vector<Counter> diff(stride * h, 0);
+    auto add_row = [&](int64_t y, int64_t x, int64_t half) {
+        if constexpr (Framed) {
+            Counter* r = diff.data() + size_t(y) * stride;
+            r[size_t(x - half)] += 1;
+            r[size_t(x + half) + 1] -= 1;
+        } else {
+            if (y < 0 || y >= h) return;
+            Counter* r = diff.data() + size_t(y) * stride;
+            r[size_t(std::max<int64_t>(0, x - half))] += 1;
+            r[size_t(std::min<int64_t>(w - 1, x + half)) + 1] -= 1;
+        }
+    };
     for (int y = 0; y < h; ++y) {
         const uint8_t* row = skeleton.data.data() + size_t(y) * w;
         for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true)) {
             const int64_t d = distance2[size_t(y) * w + x];  // widened for the row arithmetic
             // Row dy of the disk spans |dx| <= half(dy), the largest half with
-            // half^2 + dy^2 < d; half only shrinks as |dy| grows, so it is
-            // found incrementally instead of by a square root per row.
-            int64_t half = int64_t(std::sqrt(double(d)));
+            // half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
+            // doubles (d < 2^52, and the square root of an integer is never
+            // rounded up onto the next integer), and without the branches of
+            // an incremental search, which the processor cannot guess.
             for (int64_t dy = 0; dy * dy < d; ++dy) {
-                while (half >= 0 && half * half + dy * dy >= d) --half;
-                const size_t x0 = size_t(std::max<int64_t>(0, x - half));
-                const size_t x1 = size_t(std::min<int64_t>(w - 1, x + half));
-                if (y - dy >= 0) {
-                    int32_t* r = diff.data() + size_t(y - dy) * stride;
-                    r[x0] += 1;
-                    r[x1 + 1] -= 1;
-                }
-                if (dy > 0 && y + dy < h) {
-                    int32_t* r = diff.data() + size_t(y + dy) * stride;
-                    r[x0] += 1;
-                    r[x1 + 1] -= 1;
-                }
+                const int64_t half = int64_t(std::sqrt(double(d - 1 - dy * dy)));
+                add_row(y - dy, x, half);
+                if (dy > 0) add_row(y + dy, x, half);
             }
         }
     }
     // A disk {p : |p - k|^2 < D(k)} holds no background pixel (D is the
     // squared distance to the nearest one), so each of its row intervals lies
     // in one run of shape pixels: the running count is zero at every run's
-    // start, and only the shape's runs need to be walked.
+    // start, and only the shape's runs need to be walked. (With 16-bit
+    // counters the sums wrap, exactly, modulo 2^16; no pixel is in as many
+    // disks as that, so a zero sum is a zero count.)
     size_t area = 0, missed = 0;
     for (int y = 0; y < h; ++y) {
         const uint8_t* row = shape.data.data() + size_t(y) * w;
-        const int32_t* d = diff.data() + size_t(y) * stride;
+        const Counter* d = diff.data() + size_t(y) * stride;
         for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x, w, true)) {
             const int end = next_pixel(row, x, w, false);
             area += size_t(end - x);
-            int32_t run = 0;
+            Counter run = 0;
             for (; x < end; ++x) {
                 run += d[x];
-                missed += run <= 0;
+                missed += run == 0;
             }
         }
     }
     return area ? double(missed) / double(area) : 0.0;
+}
+
+}  // namespace
+
+double reconstruction_error(const Mask& shape, const Mask& skeleton,
+                            const std::vector<int32_t>& distance2) {
+    // A pixel is in at most as many disks as there are skeleton pixels:
+    // fewer than 2^16 lets the counters be 16 bits, half the memory.
+    const bool small = skeleton.count() < std::numeric_limits<uint16_t>::max();
+    if (framed(shape))
+        return small ? error_of<uint16_t, true>(shape, skeleton, distance2)
+                     : error_of<int32_t, true>(shape, skeleton, distance2);
+    return small ? error_of<uint16_t, false>(shape, skeleton, distance2)
+                 : error_of<int32_t, false>(shape, skeleton, distance2);
 }
 
 }  // namespace satinflow
