@@ -13,6 +13,7 @@
 #include "satinflow/pipeline.hpp"
 #include "skeleton/axis_topology.hpp"
 #include "skeleton/feature_transform.hpp"
+#include "skeleton/medial_axis.hpp"
 #include "skeleton/skeleton_graph.hpp"
 #include "skeleton/thinning.hpp"
 #include "test_support.hpp"
@@ -148,6 +149,48 @@ TEST(FeatureTransform, EqualsBruteForceOnRandomMasks) {
             ASSERT_EQ(feature_distance2(w, i, ft[i]), best) << "seed " << seed << " pixel " << i;
             ASSERT_EQ(m.data[ft[i]], 0);
         }
+    }
+}
+
+// The integer medial axis straight from its definition (medial_axis.hpp):
+// every pair of 4-neighbours, nothing skipped.
+Mask medial_axis_by_pairs(const Mask& m, const std::vector<int32_t>& ft, const std::vector<int32_t>& curve_of) {
+    const int w = m.width, h = m.height;
+    Mask out(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (const auto& [ox, oy] : {std::pair{1, 0}, std::pair{0, 1}}) {
+                const int qx = x + ox, qy = y + oy;
+                if (qx >= w || qy >= h) continue;
+                const int a = y * w + x, b = qy * w + qx;
+                if (!m.data[a] && !m.data[b]) continue;
+                const int32_t fa = ft[a], fb = ft[b];
+                if (fa < 0 || fb < 0 || fa == fb || curve_of[fa] == curve_of[fb]) continue;
+                const int64_t ax = fa % w, ay = fa / w, bx = fb % w, by = fb / w;
+                const int64_t dx = ax - bx, dy = ay - by;
+                if (dx * dx + dy * dy <= 1) continue;
+                const int64_t c = dx * (ax + bx - x - qx) + dy * (ay + by - y - qy);
+                if (c >= 0 && m.data[a]) out.data[a] = 1;
+                if (c <= 0 && m.data[b]) out.data[b] = 1;
+            }
+    return out;
+}
+
+TEST(MedialAxis, EqualsThePairwiseDefinitionOnRandomMasks) {
+    std::mt19937 rng(23);
+    for (unsigned seed = 0; seed < 400; ++seed) {
+        const int w = 1 + int(rng() % 40), h = 1 + int(rng() % 30);
+        Mask m = random_mask(w, h, 0.5 + 0.45 * double(rng() % 100) / 100.0, seed);
+        if (seed % 7 == 0)
+            for (auto& v : m.data) v = 1;  // no background: no feature points
+        const auto ft = feature_transform(m);
+        // A few curves over the background pixels, some without one.
+        std::vector<int32_t> curve_of(m.data.size(), -1);
+        const int curves = 1 + int(rng() % 5);
+        for (size_t i = 0; i < curve_of.size(); ++i)
+            if (!m.data[i] && rng() % 8) curve_of[i] = int32_t(rng() % unsigned(curves));
+        const Mask fast = integer_medial_axis(m, ft, curve_of);
+        ASSERT_EQ(fast.data, medial_axis_by_pairs(m, ft, curve_of).data) << "seed " << seed;
     }
 }
 

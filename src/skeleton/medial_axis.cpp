@@ -11,48 +11,62 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
                          const std::vector<int32_t>& curve_of) {
     const int w = shape.width, h = shape.height;
     Mask out(w, h);
-    const RowDivider rows(uint32_t(std::max(w, 1)));
-    // Pixels x and y (crop indices; (px, py) is x's column and row, y is its
-    // east or south neighbour at (qx, qy)).
-    auto compare = [&](int x, int y, int px, int py, int qx, int qy) {
-        const uint8_t sx = shape.data[x], sy = shape.data[y];
-        if (!sx && !sy) return;
-        const int32_t fx = feature[x], fy = feature[y];
-        if (fx == fy || fx < 0 || fy < 0) return;
-        if (curve_of[fx] == curve_of[fy]) return;  // the common case: decided without coordinates
+    if (w == 0 || h == 0) return out;
+    const RowDivider rows{uint32_t(w)};
+    // The geometric test of a pair whose feature points fx, fy differ and lie
+    // on different curves: x and y are crop indices, (px, py) is x's column
+    // and row, y is its east or south neighbour at (qx, qy).
+    auto compare = [&](int x, int y, int32_t fx, int32_t fy, int px, int py, int qx, int qy) {
         uint32_t fxx, fxy, fyx, fyy;
         rows.split(uint32_t(fx), fxx, fxy);
         rows.split(uint32_t(fy), fyx, fyy);
         const int64_t dx = int64_t(fxx) - fyx, dy = int64_t(fxy) - fyy;
         if (dx * dx + dy * dy <= 1) return;
         const int64_t c = dx * (int64_t(fxx) + fyx - px - qx) + dy * (int64_t(fxy) + fyy - py - qy);
-        if (c >= 0 && sx) out.data[x] = 1;
-        if (c <= 0 && sy) out.data[y] = 1;
+        if (c >= 0 && shape.data[x]) out.data[x] = 1;
+        if (c <= 0 && shape.data[y]) out.data[y] = 1;
     };
-    // Only pairs with a shape pixel can mark one, so each row visits the
-    // pairs around its shape runs (east neighbours) and the columns where it
-    // or the row below holds shape (south neighbours); long stretches of
-    // background are skipped eight pixels at a time. A pair whose pixels
-    // share their feature point marks nothing and is passed over at once.
+    // Row by row: first, for every pixel, the curve of its feature point
+    // (-1 without one) and, in one pass the compiler runs on vectors, which
+    // of its east and south pairs pass the cheap tests (a shape pixel in the
+    // pair, two feature points, different ones, on different curves); then
+    // the few that do get the geometric test. Most pairs share a curve, and
+    // deciding them without a branch each is what makes this fast.
     const int32_t* ft = feature.data();
+    const uint8_t* s = shape.data.data();
+    std::vector<int32_t> curve_here(w), curve_below(w);
+    std::vector<uint8_t> pass(w);
+    auto curves_of_row = [&](int r, std::vector<int32_t>& cf) {
+        const int32_t* f = ft + size_t(r) * w;
+        for (int x = 0; x < w; ++x) cf[x] = f[x] >= 0 ? curve_of[size_t(f[x])] : -1;
+    };
+    curves_of_row(0, curve_here);
     for (int r = 0; r < h; ++r) {
-        const uint8_t* row = shape.data.data() + size_t(r) * w;
+        const int32_t* f = ft + size_t(r) * w;
+        const uint8_t* sr = s + size_t(r) * w;
+        const int32_t* c = curve_here.data();
+        uint8_t* p = pass.data();
+        for (int x = 0; x + 1 < w; ++x)
+            p[x] = uint8_t(((sr[x] | sr[x + 1]) != 0) & (f[x] != f[x + 1]) & (f[x] >= 0) & (f[x + 1] >= 0) &
+                           (c[x] != c[x + 1]));
+        p[w - 1] = 0;
+        if (r + 1 < h) {
+            curves_of_row(r + 1, curve_below);
+            const int32_t* f2 = f + w;
+            const uint8_t* s2 = sr + w;
+            const int32_t* c2 = curve_below.data();
+            for (int x = 0; x < w; ++x)
+                p[x] |= uint8_t((((sr[x] | s2[x]) != 0) & (f[x] != f2[x]) & (f[x] >= 0) & (f2[x] >= 0) &
+                                 (c[x] != c2[x]))
+                                << 1);
+        }
         const int i0 = r * w;
-        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x, w, true)) {
-            const int end = next_pixel(row, x, w, false);  // one past the run
-            for (int i = i0 + (x > 0 ? x - 1 : x), i_end = i0 + std::min(end, w - 1); i < i_end; ++i)
-                if (ft[i] != ft[i + 1]) compare(i, i + 1, i - i0, r, i - i0 + 1, r);
-            x = end;
+        for (int x = next_pixel(p, 0, w, true); x < w; x = next_pixel(p, x + 1, w, true)) {
+            const int i = i0 + x;
+            if (p[x] & 1) compare(i, i + 1, f[x], f[x + 1], x, r, x + 1, r);
+            if (p[x] & 2) compare(i, i + w, f[x], f[x + w], x, r, x, r + 1);
         }
-        if (r + 1 >= h) continue;
-        const uint8_t* below = row + w;
-        for (int x = next_pixel_either(row, below, 0, w, true); x < w;
-             x = next_pixel_either(row, below, x, w, true)) {
-            const int end = next_pixel_either(row, below, x, w, false);
-            for (int i = i0 + x, i_end = i0 + end; i < i_end; ++i)
-                if (ft[i] != ft[i + w]) compare(i, i + w, i - i0, r, i - i0, r + 1);
-            x = end;
-        }
+        curve_here.swap(curve_below);
     }
     return out;
 }
