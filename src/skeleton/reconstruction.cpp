@@ -43,20 +43,30 @@ double error_of(const Mask& shape, const Mask& skeleton, const std::vector<int32
             r[size_t(std::min<int64_t>(w - 1, x + half)) + 1] -= 1;
         }
     };
+    // The skeleton's pixels first, so that their squared distances can be
+    // fetched some pixels ahead: the distance array is crop-sized and cold
+    // by now, and the skeleton is spread over it.
+    std::vector<int32_t> centres;
     for (int y = 0; y < h; ++y) {
         const uint8_t* row = skeleton.data.data() + size_t(y) * w;
-        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true)) {
-            const int64_t d = distance2[size_t(y) * w + x];  // widened for the row arithmetic
-            // Row dy of the disk spans |dx| <= half(dy), the largest half with
-            // half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
-            // doubles (d < 2^52, and the square root of an integer is never
-            // rounded up onto the next integer), and without the branches of
-            // an incremental search, which the processor cannot guess.
-            for (int64_t dy = 0; dy * dy < d; ++dy) {
-                const int64_t half = int64_t(std::sqrt(double(d - 1 - dy * dy)));
-                add_row(y - dy, x, half);
-                if (dy > 0) add_row(y + dy, x, half);
-            }
+        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true))
+            centres.push_back(int32_t(size_t(y) * w + x));
+    }
+    constexpr size_t kAhead = 16;
+    for (size_t k = 0; k < centres.size(); ++k) {
+        if (k + kAhead < centres.size()) __builtin_prefetch(distance2.data() + centres[k + kAhead]);
+        const int32_t i = centres[k];
+        const int y = i / w, x = i % w;
+        const int64_t d = distance2[size_t(i)];  // widened for the row arithmetic
+        // Row dy of the disk spans |dx| <= half(dy), the largest half with
+        // half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
+        // doubles (d < 2^52, and the square root of an integer is never
+        // rounded up onto the next integer), and without the branches of
+        // an incremental search, which the processor cannot guess.
+        for (int64_t dy = 0; dy * dy < d; ++dy) {
+            const int64_t half = int64_t(std::sqrt(double(d - 1 - dy * dy)));
+            add_row(y - dy, x, half);
+            if (dy > 0) add_row(y + dy, x, half);
         }
     }
     // A disk {p : |p - k|^2 < D(k)} holds no background pixel (D is the

@@ -21,7 +21,11 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     // data is kept in arrays of their size.
     GraphWorkspace local;
     GraphWorkspace& ws = workspace ? *workspace : local;
-    if (ws.slot_of.size() != size_t(w) * h) ws.slot_of.assign(size_t(w) * h, -1);
+    if (ws.slot_count != size_t(w) * h) {
+        ws.slot_of.reset(new int32_t[size_t(w) * h]);  // not initialized: see GraphWorkspace
+        ws.slot_count = size_t(w) * h;
+        ws.has_pixels = false;
+    }
     std::vector<int> pixels;   // per slot: the raster index
     std::vector<Pixel> where;  // per slot: the coordinates
     if (only_removed && workspace && ws.has_pixels) {
@@ -210,7 +214,6 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         }
         add_chain(std::move(loop), -1, -1);
     }
-    for (int i : pixels) ws.slot_of[i] = -1;
     ws.pixels.assign(pixels.begin(), pixels.end());
     ws.has_pixels = true;
     return g;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "satinflow/geometry.hpp"
@@ -21,7 +22,10 @@ struct SkeletonGraph {
 // of one shape (the pruning sweeps and the final graph) so that it is
 // allocated once; every build leaves it clean (all -1).
 struct GraphWorkspace {
-    std::vector<int32_t> slot_of;
+    // Per raster pixel, its slot in the graph being built; read only at the
+    // skeleton's pixels, which are written first, so it is never cleared.
+    std::unique_ptr<int32_t[]> slot_of;
+    size_t slot_count = 0;
     std::vector<int32_t> pixels;  // the last graph's pixels (raster indices, in raster order)
     bool has_pixels = false;      // whether a graph was built with this workspace
 };
