@@ -17,21 +17,14 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     const int w = s.width, h = s.height;
     SkeletonGraph g;
     // Skeleton pixels in raster order, known by their slot (their rank in
-    // that order); the workspace's index gives a pixel's slot, and per-pixel
-    // data is kept in arrays of their size.
+    // that order); per-pixel data is kept in arrays of their size.
     GraphWorkspace local;
     GraphWorkspace& ws = workspace ? *workspace : local;
-    if (ws.slot_count != size_t(w) * h) {
-        ws.slot_of.reset(new int32_t[size_t(w) * h]);  // not initialized: see GraphWorkspace
-        ws.slot_count = size_t(w) * h;
-        ws.has_pixels = false;
-    }
     std::vector<int> pixels;   // per slot: the raster index
     std::vector<Pixel> where;  // per slot: the coordinates
     if (only_removed && workspace && ws.has_pixels) {
         for (const int32_t i : ws.pixels) {
             if (!s.data[size_t(i)]) continue;
-            ws.slot_of[size_t(i)] = int32_t(pixels.size());
             pixels.push_back(i);
             where.push_back({i % w, i / w});
         }
@@ -39,7 +32,6 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         for (int y = 0; y < h; ++y) {
             const uint8_t* row = s.data.data() + size_t(y) * w;
             for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true)) {
-                ws.slot_of[size_t(y) * w + x] = int32_t(pixels.size());
                 pixels.push_back(y * w + x);
                 where.push_back({x, y});
             }
@@ -48,24 +40,45 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     const int n_pixels = int(pixels.size());
     // Per slot, the slots of its skeleton neighbours in direction order
     // (-1 where there is none), so that walks never go back to the raster.
+    // They are found by merging each row's pixels with those of the rows
+    // above and below (all sorted by column), without a raster-sized index.
     std::vector<std::array<int32_t, 8>> neighbours(pixels.size());
     std::vector<int> node_slot(pixels.size(), -1);
     std::vector<uint8_t> degree_slot(pixels.size(), 0), visited_slot(pixels.size(), 0);
-    for (int k = 0; k < n_pixels; ++k) {
-        const Pixel p = where[k];
-        const bool interior = p.x > 0 && p.y > 0 && p.x + 1 < w && p.y + 1 < h;
-        int count = 0;
-        for (int d = 0; d < 8; ++d) {
-            const int nx = p.x + kDx[d], ny = p.y + kDy[d];
-            int32_t q = -1;
-            if (interior || (nx >= 0 && ny >= 0 && nx < w && ny < h)) {
-                const size_t j = size_t(ny) * w + nx;
-                if (s.data[j]) q = ws.slot_of[j];
+    {
+        // Row by row: the row's slots [row_first, row_end), the row above's
+        // (the last row, when it is y - 1) and the row below's; in each of
+        // those a cursor at the first pixel not left of x - 1.
+        int prev_first = 0, prev_end = 0, prev_y = -2;
+        for (int row_first = 0; row_first < n_pixels;) {
+            const int y = where[row_first].y;
+            int row_end = row_first;
+            while (row_end < n_pixels && where[row_end].y == y) ++row_end;
+            int below_end = row_end;
+            while (below_end < n_pixels && where[below_end].y == y + 1) ++below_end;
+            const int above_end = prev_y == y - 1 ? prev_end : prev_first;
+            int up = prev_first, down = row_end;
+            for (int k = row_first; k < row_end; ++k) {
+                const int x = where[k].x;
+                auto& nb = neighbours[k];
+                nb.fill(-1);
+                // The same row: the slots just before and after (E 0, W 4).
+                if (k + 1 < row_end && where[k + 1].x == x + 1) nb[0] = k + 1;
+                if (k > row_first && where[k - 1].x == x - 1) nb[4] = k - 1;
+                // The row above (NE 1, N 2, NW 3) and below (SW 5, S 6, SE 7).
+                while (up < above_end && where[up].x < x - 1) ++up;
+                for (int q = up; q < above_end && where[q].x <= x + 1; ++q) nb[size_t(2 - (where[q].x - x))] = q;
+                while (down < below_end && where[down].x < x - 1) ++down;
+                for (int q = down; q < below_end && where[q].x <= x + 1; ++q) nb[size_t(6 + (where[q].x - x))] = q;
+                int count = 0;
+                for (const int32_t q : nb) count += q >= 0;
+                degree_slot[k] = uint8_t(count);
             }
-            neighbours[k][d] = q;
-            count += q >= 0;
+            prev_first = row_first;
+            prev_end = row_end;
+            prev_y = y;
+            row_first = row_end;
         }
-        degree_slot[k] = uint8_t(count);
     }
     // Calls f(q) for the neighbours q of slot k, in direction order.
     auto for_neighbours = [&](int k, auto&& f) {
@@ -161,7 +174,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         const int from = node.id;
         for (size_t np = 0; np < node.pixels.size(); ++np) {
             const Pixel a_pixel = node.pixels[np];
-            const int a = ws.slot_of[size_t(a_pixel.y) * w + a_pixel.x];
+            const int a = int(std::lower_bound(pixels.begin(), pixels.end(), a_pixel.y * w + a_pixel.x) - pixels.begin());
             starts.clear();
             for_neighbours(a, [&](int q) { if (node_slot[q] != from) starts.push_back(q); });
             for (int q : starts) {

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "satinflow/geometry.hpp"
@@ -18,14 +17,10 @@ struct SkeletonGraph {
     std::vector<SkeletonChain> chains;
 };
 
-// A crop-sized index from pixels to skeleton pixels, kept between the builds
-// of one shape (the pruning sweeps and the final graph) so that it is
-// allocated once; every build leaves it clean (all -1).
+// What one build leaves for the next builds of the same shape (the pruning
+// sweeps and the final graph): a rebuild after removals looks only at the
+// last graph's pixels instead of the whole raster.
 struct GraphWorkspace {
-    // Per raster pixel, its slot in the graph being built; read only at the
-    // skeleton's pixels, which are written first, so it is never cleared.
-    std::unique_ptr<int32_t[]> slot_of;
-    size_t slot_count = 0;
     std::vector<int32_t> pixels;  // the last graph's pixels (raster indices, in raster order)
     bool has_pixels = false;      // whether a graph was built with this workspace
 };

@@ -20,6 +20,16 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
         const auto wrap = [n](size_t k) { return k < size_t(n) ? k : k - size_t(n); };
         std::vector<Vec2> all(n);
         for (int i = 0; i < n; ++i) all[i] = chain.pixels[i].vec();
+        // Every pixel's radius and Eq. 3.6 tolerance once, the squared
+        // distances fetched some pixels ahead (the distance array is
+        // crop-sized and cold by now; the chain wanders over it).
+        std::vector<double> radii(static_cast<size_t>(n)), tolerance(static_cast<size_t>(n));
+        constexpr int kAhead = 8;
+        for (int i = 0; i < n; ++i) {
+            if (i + kAhead < n) radius.prefetch(chain.pixels[size_t(i + kAhead)]);
+            radii[size_t(i)] = radius.at(chain.pixels[size_t(i)]);
+            tolerance[size_t(i)] = std::min(T, std::max(1.0, radii[size_t(i)]));
+        }
         // Spans [a, b] of chain indices, inclusive; a loop closes on its start.
         std::vector<std::pair<int, int>> stack;
         std::vector<Vec2> loop_pts = all;
@@ -47,7 +57,7 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
                 // (at least one pixel), never below min(T, 1).
                 Violation v = worst_violation(
                     f, pts,
-                    [&](size_t i) { return std::min(T, std::max(1.0, radius.at(chain.pixels[wrap(size_t(a) + i)]))); },
+                    [&](size_t i) { return tolerance[wrap(size_t(a) + i)]; },
                     false, std::min(T, 1.0));
                 if (v.index > 0) {
                     stack.push_back({a + v.index, b});
@@ -72,7 +82,7 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
                 double t = i == 0 ? 0.0 : i + 1 == int(pts.size()) ? 1.0 : nearest[size_t(i - 1)];
                 if (i > 0) t = std::max(t, sc.t.back());
                 sc.t.push_back(t);
-                sc.radius.push_back(radius.at(chain.pixels[wrap(size_t(a + i))]));
+                sc.radius.push_back(radii[wrap(size_t(a + i))]);
             }
             out.push_back(std::move(sc));
         }

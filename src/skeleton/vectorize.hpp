@@ -18,9 +18,10 @@ struct RadiusField {
     const std::vector<int32_t>* distance2 = nullptr;  // squared distance, crop-indexed
     Pixel origin;                                      // crop origin
     int width = 0;                                     // crop width
-    double at(Pixel p) const {
-        return std::sqrt(double((*distance2)[size_t(p.y - origin.y) * width + (p.x - origin.x)]));
-    }
+    size_t index(Pixel p) const { return size_t(p.y - origin.y) * width + (p.x - origin.x); }
+    double at(Pixel p) const { return std::sqrt(double((*distance2)[index(p)])); }
+    // A hint to the cache that at(p) will be asked for soon.
+    void prefetch(Pixel p) const { __builtin_prefetch(distance2->data() + index(p)); }
 };
 
 // Chains in working-image pixels; curves get ids from 0 in chain order.
