@@ -430,6 +430,29 @@ TEST(NearestPoint, NewtonFromAFittedGuessIsExact) {
     }
 }
 
+TEST(NearestPoint, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
+    // nearest_parameters_near runs points' iterations side by side: every
+    // answer must be what nearest_point_near gives for that point alone,
+    // bit for bit, whatever the number of points (lanes left over) and
+    // whatever mix of easy points and points solved in full.
+    std::mt19937 rng(1414);
+    for (int trial = 0; trial < 400; ++trial) {
+        const Vec2 a = random_point(rng, -50, 50), b = a + random_point(rng, -40, 40);
+        const Vec2 bend = random_point(rng, -15, 15);
+        const Bezier c{{a, a + (b - a) / 3.0 + bend, a + (b - a) * (2.0 / 3.0) - bend * 0.5, b}};
+        const size_t n = 1 + size_t(trial % 11);
+        std::vector<Vec2> q(n);
+        std::vector<double> t0(n), t(n);
+        for (size_t i = 0; i < n; ++i) {
+            t0[i] = uniform(rng, -0.1, 1.1);
+            q[i] = c.eval(std::clamp(t0[i] + uniform(rng, -0.1, 0.1), 0.0, 1.0)) + random_point(rng, -6, 6);
+        }
+        nearest_parameters_near(c, q, t0, t);
+        for (size_t i = 0; i < n; ++i)
+            ASSERT_EQ(t[i], nearest_point_near(c, q[i], t0[i]).t) << "trial " << trial << " point " << i;
+    }
+}
+
 TEST(NearestPoint, RootsAtSubdivisionPoints) {
     // Roots of f exactly or nearly on dyadic parameters, where subdivision
     // puts a piece's end and rounding leaves noisy end coefficients: a cusp

@@ -323,28 +323,6 @@ void newton_terms(const Bezier& c, Vec2 q, double t, double& f, double& df) {
     df = dot(d1, d1) + dot(d, d2);
 }
 
-// The same for two points at once, lane by lane: every lane does the same
-// operations in the same order as newton_terms (Bezier::eval, derivative and
-// second_derivative written out), so its results are the same bits.
-
-void newton_terms2(const Bezier& c, Pair qx, Pair qy, Pair t, Pair& f, Pair& df) {
-    const Pair u = 1.0 - t;
-    const Pair b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
-    const Pair ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
-    const Pair ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
-    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
-    const Pair w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
-    const Pair d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
-    const Pair d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
-    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
-    const Pair v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
-    const Pair d2x = s0.x * v0 + s1.x * v1;
-    const Pair d2y = s0.y * v0 + s1.y * v1;
-    const Pair dx = ex - qx, dy = ey - qy;
-    f = dx * d1x + dy * d1y;
-    df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
-}
-
 // Newton's iteration from t0 on the bracket [0, 1]; f(0) < 0 < f(1).
 double newton_root(const Bezier& c, Vec2 q, double t0) {
     NewtonState s(t0);
@@ -401,35 +379,104 @@ NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
     return NearestPoint{t, p, norm2(p - q)};
 }
 
+namespace {
+
+// newton_terms for four points, lane by lane: every lane does the same
+// operations in the same order as newton_terms (Bezier::eval, derivative and
+// second_derivative written out), so its results are the same bits.
+void newton_terms4(const Bezier& c, Quad qx, Quad qy, Quad t, Quad& f, Quad& df) {
+    const Quad u = 1.0 - t;
+    const Quad b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
+    const Quad ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
+    const Quad ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
+    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
+    const Quad w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
+    const Quad d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
+    const Quad d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
+    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
+    const Quad v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
+    const Quad d2x = s0.x * v0 + s1.x * v1;
+    const Quad d2y = s0.y * v0 + s1.y * v1;
+    const Quad dx = ex - qx, dy = ey - qy;
+    f = dx * d1x + dy * d1y;
+    df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+}
+
+// Four NewtonStates side by side: step() does, in every lane not done, what
+// NewtonState::step does (the same comparisons and arithmetic, as selects).
+struct NewtonStates4 {
+    Quad lo = {0, 0, 0, 0}, hi = {1, 1, 1, 1}, t = {0, 0, 0, 0};
+    QuadMask done = {-1, -1, -1, -1};  // all ones: done (or an unused lane)
+
+    void start(int lane, double t0) {
+        t[lane] = std::clamp(t0, 0.0, 1.0);
+        lo[lane] = 0.0;
+        hi[lane] = 1.0;
+        done[lane] = 0;
+    }
+    bool all_done() const { return (done[0] & done[1] & done[2] & done[3]) != 0; }
+    void step(Quad f, Quad df) {
+        const Quad zero = {0, 0, 0, 0}, tiny = {1e-13, 1e-13, 1e-13, 1e-13};
+        const QuadMask active = ~done;
+        const QuadMask neg = f < zero, pos = f > zero;
+        lo = (active & neg) ? t : lo;
+        hi = (active & ~neg & pos) ? t : hi;
+        // f == 0 (or not a number): done where it stands.
+        const QuadMask stop = active & ~neg & ~pos;
+        const QuadMask going = active & ~stop;
+        const QuadMask df_pos = df > zero;
+        const Quad mid = 0.5 * (lo + hi);
+        const Quad next = df_pos ? t - f / df : mid;
+        const Quad step_size = next - t;
+        const QuadMask small = (step_size < tiny) & (step_size > -tiny);  // |next - t| < 1e-13
+        // Converged: a step this small may round onto the bracket's end.
+        const QuadMask converged = going & df_pos & small;
+        t = (converged & (next >= lo) & (next <= hi)) ? next : t;
+        // Otherwise the step, or a bisection where it leaves the bracket.
+        const QuadMask rest = going & ~converged;
+        const Quad inside = ((next > lo) & (next < hi)) ? next : mid;
+        const Quad moved = inside - t;
+        const QuadMask settled = ((moved < tiny) & (moved > -tiny)) | (hi - lo < tiny);
+        t = rest ? inside : t;
+        done |= stop | converged | (rest & settled);
+    }
+};
+
+}  // namespace
+
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
                              std::span<double> t) {
-    // Points with a single minimum go through Newton's method in pairs (two
-    // independent iterations side by side); the others are solved in full.
-    size_t pending = SIZE_MAX;
+    // Points with a single minimum go through Newton's method four at a time
+    // (four independent iterations side by side); the others are solved in
+    // full.
+    size_t pending[4];
+    int count = 0;
+    auto run = [&]() {
+        NewtonStates4 s;
+        Quad qx = {0, 0, 0, 0}, qy = {0, 0, 0, 0};
+        for (int k = 0; k < count; ++k) {
+            s.start(k, t0[pending[k]]);
+            qx[k] = q[pending[k]].x;
+            qy[k] = q[pending[k]].y;
+        }
+        for (int iter = 0; iter < kNewtonIterations && !s.all_done(); ++iter) {
+            Quad f, df;
+            newton_terms4(c, qx, qy, s.t, f, df);
+            s.step(f, df);
+        }
+        for (int k = 0; k < count; ++k) t[pending[k]] = s.t[k];
+        count = 0;
+    };
     for (size_t i = 0; i < q.size(); ++i) {
         const std::array<double, 6> coef = nearest_condition(c, q[i]);
         if (!single_minimum(coef)) {
             t[i] = nearest_parameter_certified(c, q[i], coef, t0[i]);
             continue;
         }
-        if (pending == SIZE_MAX) {
-            pending = i;
-            continue;
-        }
-        const size_t j = pending;
-        pending = SIZE_MAX;
-        NewtonState a(t0[j]), b(t0[i]);
-        const Pair qx = {q[j].x, q[i].x}, qy = {q[j].y, q[i].y};
-        for (int iter = 0; iter < kNewtonIterations && !(a.done && b.done); ++iter) {
-            Pair f, df;
-            newton_terms2(c, qx, qy, Pair{a.t, b.t}, f, df);
-            if (!a.done) a.step(f[0], df[0]);
-            if (!b.done) b.step(f[1], df[1]);
-        }
-        t[j] = a.t;
-        t[i] = b.t;
+        pending[count++] = i;
+        if (count == 4) run();
     }
-    if (pending != SIZE_MAX) t[pending] = nearest_point_near(c, q[pending], t0[pending]).t;
+    if (count > 0) run();
 }
 
 }  // namespace satinflow

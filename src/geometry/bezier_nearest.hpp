@@ -26,7 +26,7 @@ NearestPoint nearest_point(const Bezier& c, Vec2 q);
 NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0);
 
 // t[i] = nearest_point_near(c, q[i], t0[i]).t for every i (the same bits),
-// faster: two points' iterations run side by side.
+// faster: four points' iterations run side by side.
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
                              std::span<double> t);
 

@@ -9,6 +9,10 @@
 namespace satinflow {
 
 typedef double Pair __attribute__((vector_size(16)));
+// Four doubles (one AVX register; two SSE2 ones where there is no AVX), and
+// the lane masks their comparisons give.
+typedef double Quad __attribute__((vector_size(32)));
+typedef long long QuadMask __attribute__((vector_size(32)));
 
 // The x and the y coordinates of two points.
 inline Pair xs(Vec2 a, Vec2 b) { return Pair{a.x, b.x}; }
