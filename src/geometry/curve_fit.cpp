@@ -18,7 +18,7 @@ double newton_step(const Bezier& c, Vec2 p, double t, Vec2 at) {
     return std::clamp(t - f / df, 0.0, 1.0);
 }
 
-// newton_step for the interior points 1..n-2 of a fit, two at a time lane by
+// newton_step for the interior points 1..n-2 of a fit, four at a time lane by
 // lane where it can (Bezier::derivative and second_derivative written out,
 // std::clamp as min(max(.)), in the same order: the same bits). `on` holds
 // the curve points C(t_i).
@@ -26,64 +26,63 @@ void newton_steps(const Bezier& c, std::span<const Vec2> pts, std::span<const Ve
     const size_t n = pts.size();
     const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
     const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
-    const Pair zero = {0.0, 0.0}, one = {1.0, 1.0}, tiny = {1e-12, 1e-12};
+    const Quad zero = {0, 0, 0, 0}, one = {1, 1, 1, 1}, tiny = {1e-12, 1e-12, 1e-12, 1e-12};
     size_t i = 1;
-    for (; i + 2 < n; i += 2) {
-        const Pair tt = {t[i], t[i + 1]};
-        const Pair u = 1.0 - tt;
-        const Pair w0 = 3.0 * u * u, w1 = 6.0 * u * tt, w2 = 3.0 * tt * tt;
-        const Pair d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
-        const Pair d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
-        const Pair v0 = 6.0 * (1.0 - tt), v1 = 6.0 * tt;
-        const Pair d2x = s0.x * v0 + s1.x * v1;
-        const Pair d2y = s0.y * v0 + s1.y * v1;
-        const Pair dx = xs(on[i], on[i + 1]) - xs(pts[i], pts[i + 1]);
-        const Pair dy = ys(on[i], on[i + 1]) - ys(pts[i], pts[i + 1]);
-        const Pair f = dx * d1x + dy * d1y;
-        const Pair df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
-        Pair next = tt - f / df;
+    for (; i + 4 < n; i += 4) {
+        const Quad tt = {t[i], t[i + 1], t[i + 2], t[i + 3]};
+        const Quad u = 1.0 - tt;
+        const Quad w0 = 3.0 * u * u, w1 = 6.0 * u * tt, w2 = 3.0 * tt * tt;
+        const Quad d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
+        const Quad d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
+        const Quad v0 = 6.0 * (1.0 - tt), v1 = 6.0 * tt;
+        const Quad d2x = s0.x * v0 + s1.x * v1;
+        const Quad d2y = s0.y * v0 + s1.y * v1;
+        const Quad dx = xs4(on.data() + i) - xs4(pts.data() + i);
+        const Quad dy = ys4(on.data() + i) - ys4(pts.data() + i);
+        const Quad f = dx * d1x + dy * d1y;
+        const Quad df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+        Quad next = tt - f / df;
         next = next < zero ? zero : next;
         next = one < next ? one : next;
-        const auto flat = (df < tiny) & (df > -tiny);  // |df| < 1e-12
-        const Pair r = flat ? tt : next;
-        t[i] = r[0];
-        t[i + 1] = r[1];
+        const QuadMask flat = (df < tiny) & (df > -tiny);  // |df| < 1e-12
+        const Quad r = flat ? tt : next;
+        for (int k = 0; k < 4; ++k) t[i + size_t(k)] = r[k];
     }
     for (; i + 1 < n; ++i) t[i] = newton_step(c, pts[i], t[i], on[i]);
 }
 
 // The parametric error max |p_i - C(t_i)| from the curve's points C(t_i);
-// records the worst interior point in f. The interior points go two at a
-// time, the even and the odd ones in a lane each (the maximum does not depend
-// on the order, and each lane keeps its first worst point; the ends are taken
+// records the worst interior point in f. The interior points go four at a
+// time, each lane taking every fourth (the maximum does not depend on the
+// order, and each lane keeps its first worst point; the ends are taken
 // last).
 double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, FittedCurve& f) {
     const size_t n = pts.size();
     auto d2_at = [&](size_t i) { return norm2(pts[i] - on[i]); };
-    Pair e2 = {0.0, 0.0}, best2 = {-1.0, -1.0}, worst2 = {-1.0, -1.0}, index2 = {1.0, 2.0};
-    auto nan2 = best2 != best2;  // all false
+    Quad e4 = {0, 0, 0, 0}, best4 = {-1, -1, -1, -1}, worst4 = {-1, -1, -1, -1}, index4 = {1, 2, 3, 4};
+    QuadMask nan4 = {0, 0, 0, 0};
     size_t i = 1;
-    for (; i + 2 < n; i += 2) {
-        const Pair dx = xs(pts[i], pts[i + 1]) - xs(on[i], on[i + 1]);
-        const Pair dy = ys(pts[i], pts[i + 1]) - ys(on[i], on[i + 1]);
-        const Pair d = dx * dx + dy * dy;
-        e2 = e2 < d ? d : e2;  // std::max(e, d)
-        const auto better = d > best2;
-        best2 = better ? d : best2;
-        worst2 = better ? index2 : worst2;
-        nan2 |= d != d;
-        index2 += 2.0;
+    for (; i + 4 < n; i += 4) {
+        const Quad dx = xs4(pts.data() + i) - xs4(on.data() + i);
+        const Quad dy = ys4(pts.data() + i) - ys4(on.data() + i);
+        const Quad d = dx * dx + dy * dy;
+        e4 = e4 < d ? d : e4;  // std::max(e, d)
+        const QuadMask better = d > best4;
+        best4 = better ? d : best4;
+        worst4 = better ? index4 : worst4;
+        nan4 |= d != d;
+        index4 += 4.0;
     }
-    double e = std::max(e2[0], e2[1]);
+    double e = std::max(std::max(e4[0], e4[1]), std::max(e4[2], e4[3]));
     int worst = -1;
     double best = -1;
-    for (int lane = 0; lane < 2; ++lane) {
-        if (best2[lane] > best || (best2[lane] == best && worst2[lane] >= 0 && worst2[lane] < worst)) {
-            best = best2[lane];
-            worst = int(worst2[lane]);
+    for (int lane = 0; lane < 4; ++lane) {
+        if (best4[lane] > best || (best4[lane] == best && worst4[lane] >= 0 && worst4[lane] < worst)) {
+            best = best4[lane];
+            worst = int(worst4[lane]);
         }
     }
-    bool nan = nan2[0] || nan2[1];
+    bool nan = (nan4[0] | nan4[1] | nan4[2] | nan4[3]) != 0;
     for (; i + 1 < n; ++i) {
         const double d = d2_at(i);
         e = std::max(e, d);

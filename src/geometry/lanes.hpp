@@ -18,4 +18,8 @@ typedef long long QuadMask __attribute__((vector_size(32)));
 inline Pair xs(Vec2 a, Vec2 b) { return Pair{a.x, b.x}; }
 inline Pair ys(Vec2 a, Vec2 b) { return Pair{a.y, b.y}; }
 
+// The x and the y coordinates of four consecutive points.
+inline Quad xs4(const Vec2* p) { return Quad{p[0].x, p[1].x, p[2].x, p[3].x}; }
+inline Quad ys4(const Vec2* p) { return Quad{p[0].y, p[1].y, p[2].y, p[3].y}; }
+
 }  // namespace satinflow
