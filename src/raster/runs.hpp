@@ -56,6 +56,20 @@ inline int next_pixel_either(const uint8_t* a, const uint8_t* b, int x, int w, b
     return x;
 }
 
+// Whether no pixel on the raster's edge is set (false for rasters under
+// 3 x 3): then every set pixel's eight neighbours lie inside it, and a crop's
+// margin makes sure of that.
+inline bool edge_is_clear(const Mask& m) {
+    const int w = m.width, h = m.height;
+    if (w < 3 || h < 3) return false;
+    const uint8_t* first = m.data.data();
+    const uint8_t* last = first + size_t(h - 1) * w;
+    if (next_pixel(first, 0, w, true) < w || next_pixel(last, 0, w, true) < w) return false;
+    for (int y = 1; y + 1 < h; ++y)
+        if (first[size_t(y) * w] || first[size_t(y) * w + w - 1]) return false;
+    return true;
+}
+
 struct Run {
     int y = 0, x0 = 0, x1 = 0;  // row and inclusive columns
 };

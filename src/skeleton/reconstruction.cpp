@@ -11,18 +11,6 @@
 namespace satinflow {
 namespace {
 
-// Whether every pixel of the mask's outermost rows and columns is background.
-bool framed(const Mask& m) {
-    const int w = m.width, h = m.height;
-    if (w < 3 || h < 3) return false;
-    const uint8_t* first = m.data.data();
-    const uint8_t* last = first + size_t(h - 1) * w;
-    if (next_pixel(first, 0, w, true) < w || next_pixel(last, 0, w, true) < w) return false;
-    for (int y = 1; y + 1 < h; ++y)
-        if (m.data[size_t(y) * w] || m.data[size_t(y) * w + w - 1]) return false;
-    return true;
-}
-
 // Counter: the difference array's element. `Framed`: the shape has a frame
 // of background, so no disk reaches the crop's edge (a disk holds no
 // background pixel) and its intervals need no clamping.
@@ -99,7 +87,7 @@ double reconstruction_error(const Mask& shape, const Mask& skeleton,
     // A pixel is in at most as many disks as there are skeleton pixels:
     // fewer than 2^16 lets the counters be 16 bits, half the memory.
     const bool small = skeleton.count() < std::numeric_limits<uint16_t>::max();
-    if (framed(shape))
+    if (edge_is_clear(shape))
         return small ? error_of<uint16_t, true>(shape, skeleton, distance2)
                      : error_of<int32_t, true>(shape, skeleton, distance2);
     return small ? error_of<uint16_t, false>(shape, skeleton, distance2)

@@ -74,18 +74,6 @@ inline uint8_t interior_code(const uint8_t* p, int w) {
                    (p[-1] != 0) << 4 | (p[w - 1] != 0) << 5 | (p[w] != 0) << 6 | (p[w + 1] != 0) << 7);
 }
 
-// Whether no pixel on the raster's edge is set.
-bool set_pixels_off_edge(const Mask& m) {
-    const int w = m.width, h = m.height;
-    if (w < 3 || h < 3) return false;
-    const uint8_t* first = m.data.data();
-    const uint8_t* last = first + size_t(h - 1) * w;
-    if (next_pixel(first, 0, w, true) < w || next_pixel(last, 0, w, true) < w) return false;
-    for (int y = 1; y + 1 < h; ++y)
-        if (first[size_t(y) * w] || first[size_t(y) * w + w - 1]) return false;
-    return true;
-}
-
 // Whether every pixel of m is 0 or 1 (eight at a time).
 bool zeros_and_ones(const Mask& m) {
     const uint8_t* p = m.data.data();
@@ -132,7 +120,7 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
     const int side[4] = {2, 6, 0, 4};  // N, S, E, W neighbour bits
     // With no set pixel on the raster's edge (a crop's margin makes sure of
     // it), neighbours are plain index offsets.
-    const bool interior = set_pixels_off_edge(k);
+    const bool interior = edge_is_clear(k);
     const int off[8] = {1, 1 - w, -w, -1 - w, -1, w - 1, w, w + 1};
     auto code_of = [&](int32_t i) {
         return interior ? interior_code(k.data.data() + i, w) : neighbourhood(k, i % w, i / w);
