@@ -170,6 +170,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         g.chains.push_back(std::move(c));
     };
     std::vector<int> starts;
+    std::vector<Pixel> walk;  // the chain being walked
     for (auto& node : g.nodes) {
         const int from = node.id;
         for (size_t np = 0; np < node.pixels.size(); ++np) {
@@ -184,7 +185,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
                     continue;
                 }
                 if (visited_slot[q]) continue;
-                std::vector<Pixel> chain{a_pixel, where[q]};
+                std::vector<Pixel>& chain = walk;  // copied out at its exact size
+                chain.assign({a_pixel, where[q]});
                 visited_slot[q] = 1;
                 int prev = a, cur = q;
                 while (node_slot[cur] < 0) {
@@ -204,14 +206,15 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
                     prev = cur;
                     cur = next;
                 }
-                if (node_slot[cur] >= 0) add_chain(std::move(chain), from, node_slot[cur]);
+                if (node_slot[cur] >= 0) add_chain(std::vector<Pixel>(chain), from, node_slot[cur]);
             }
         }
     }
     // Pure loops: what is left.
     for (int i = 0; i < n_pixels; ++i) {
         if (visited_slot[i] || node_slot[i] >= 0) continue;
-        std::vector<Pixel> loop{where[i]};
+        std::vector<Pixel>& loop = walk;
+        loop.assign({where[i]});
         visited_slot[i] = 1;
         int prev = -1, cur = i;
         while (true) {
@@ -225,7 +228,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             prev = cur;
             cur = next;
         }
-        add_chain(std::move(loop), -1, -1);
+        add_chain(std::vector<Pixel>(loop), -1, -1);
     }
     ws.pixels.assign(pixels.begin(), pixels.end());
     ws.has_pixels = true;
