@@ -4,7 +4,7 @@
 Run with Debian's interpreter, which has python3-scipy, python3-skimage and
 python3-opencv (the first python3 on PATH may be another one):
 
-    /usr/bin/python3 bench/compare_peers.py [--build-dir build] [--repeat 5] [--quick] [--out FILE]
+    /usr/bin/python3 bench/compare_peers.py [--build-dir build] [--repeat 5] [--rounds 1] [--quick] [--out FILE]
 
 It builds nothing: it expects BUILD_DIR/bench/satinflow_stage_times. For the
 letter B, three MPEG-7 silhouettes and the synthetic shape at 512^2..4096^2
@@ -18,7 +18,9 @@ the same pixels) it times, on one thread, with the median of R repeats:
 
 and runs satinflow_stage_times on the same file right after (so both sides see
 about the same machine load), then prints Markdown tables with the ratios and
-whether each performance target is met.
+whether each performance target is met. With --rounds N every input is
+measured N times, the inputs taking turns, and the medians over the rounds
+are reported (a machine whose speed drifts then weighs on both sides alike).
 """
 
 import os
@@ -147,6 +149,20 @@ def time_peers(mask, repeat):
     return out
 
 
+def median_rows(rounds):
+    """Each input's row with every number replaced by its median over the rounds."""
+    def merge(values):
+        first = values[0]
+        if isinstance(first, dict):
+            return {k: merge([v[k] for v in values]) for k in first}
+        if isinstance(first, int) and not isinstance(first, bool):
+            return statistics.median_low(values)  # counts stay whole
+        if isinstance(first, float):
+            return statistics.median(values)
+        return first
+    return [merge([r[i] for r in rounds]) for i in range(len(rounds[0]))]
+
+
 def run_ours(exe, path, repeat):
     p = subprocess.run([str(exe), "--repeat", str(repeat), str(path)], capture_output=True, text=True)
     if p.returncode != 0:
@@ -254,12 +270,17 @@ def main():
     ap.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
     ap.add_argument("--repeat", type=int, default=None, help="repeats per measurement (default 5, 3 with --quick)")
     ap.add_argument("--quick", action="store_true", help="only B and the 512^2 and 1024^2 synthetic shapes")
+    ap.add_argument("--rounds", type=int, default=1,
+                    help="measure every input this many times, alternating with the others, and report "
+                         "the medians over the rounds (default 1)")
     ap.add_argument("--out", help="also write the Markdown report to this file")
     ap.add_argument("--no-hugepages", action="store_true", help="default allocator on both sides (see the top of this file)")
     args = ap.parse_args()
     repeat = args.repeat if args.repeat else (3 if args.quick else 5)
     if repeat < 1:
         ap.error("--repeat must be at least 1")
+    if args.rounds < 1:
+        ap.error("--rounds must be at least 1")
 
     build = Path(args.build_dir)
     if not build.is_absolute():
@@ -286,19 +307,28 @@ def main():
         if warm_path.exists():
             time_peers(load_mask(warm_path), 1)
 
-        rows = []
+        # Rounds over all inputs, each input's peers and ours side by side in
+        # every round: a machine whose speed drifts over seconds or minutes
+        # then slows both sides alike, and the medians over the rounds are
+        # reported.
+        rounds = []
         load0 = os.getloadavg()
-        for name, path in inputs:
-            if not path.exists():
-                print(f"skipping {name}: {path} not found", file=sys.stderr)
-                continue
-            mask = load_mask(path)
-            print(f"{name}: {mask.shape[1]}x{mask.shape[0]}, {int(mask.sum())} shape pixels ...",
-                  file=sys.stderr, flush=True)
-            row = {"name": name, "mask_pixels": int(mask.sum())}
-            row.update(time_peers(mask, repeat))
-            row["ours"] = run_ours(exe, path, repeat)
-            rows.append(row)
+        for k in range(args.rounds):
+            rows = []
+            for name, path in inputs:
+                if not path.exists():
+                    if k == 0:
+                        print(f"skipping {name}: {path} not found", file=sys.stderr)
+                    continue
+                mask = load_mask(path)
+                print(f"round {k + 1}/{args.rounds}: {name}: {mask.shape[1]}x{mask.shape[0]}, "
+                      f"{int(mask.sum())} shape pixels ...", file=sys.stderr, flush=True)
+                row = {"name": name, "mask_pixels": int(mask.sum())}
+                row.update(time_peers(mask, repeat))
+                row["ours"] = run_ours(exe, path, repeat)
+                rows.append(row)
+            rounds.append(rows)
+        rows = median_rows(rounds)
         load1 = os.getloadavg()
 
     header = [
@@ -309,7 +339,8 @@ def main():
         f"- NumPy {np.__version__}, SciPy {scipy.__version__}, scikit-image {skimage.__version__}, "
         f"OpenCV {cv2.__version__}; one thread everywhere",
         f"- allocator, both sides: GLIBC_TUNABLES={os.environ.get('GLIBC_TUNABLES', '(default)')}",
-        f"- repeats: {repeat} (peers: at most 3 above {BIG} pixels); medians",
+        f"- repeats: {repeat} (peers: at most 3 above {BIG} pixels); medians; "
+        f"{args.rounds} round(s) over all inputs, medians over the rounds",
         "- our FT = feature_transform with squared distances (StageTimes.feature_transform_ms, summed "
         "over the shape crops); our skeleton = the whole single-threaded skeletonize_image "
         "(everything but PNG decoding); peers run on the whole image",
