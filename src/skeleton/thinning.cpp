@@ -65,7 +65,20 @@ constexpr std::array<uint8_t, 256> make_count_table() {
 }
 constexpr std::array<uint8_t, 256> kCount = make_count_table();
 
-inline int popcount8(uint8_t c) { return kCount[c]; }
+
+// The directional passes' rule in one lookup: bit p of kThinnable[code] says
+// that a pixel with that neighbourhood goes in pass p (N, S, E, W borders in
+// turn: its neighbour on that side is background), being simple and no end
+// (two neighbours or more).
+constexpr int kPassSide[4] = {2, 6, 0, 4};  // N, S, E, W neighbour bits
+const std::array<uint8_t, 256> kThinnable = [] {
+    std::array<uint8_t, 256> t{};
+    for (int c = 0; c < 256; ++c)
+        for (int pass = 0; pass < 4; ++pass)
+            if (!(c & (1 << kPassSide[pass])) && kCount[size_t(c)] >= 2 && kSimple[size_t(c)])
+                t[size_t(c)] |= uint8_t(1 << pass);
+    return t;
+}();
 
 // The neighbourhood code of the pixel at p in a raster of width w, p not on
 // the raster's edge.
@@ -117,7 +130,6 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
     // ones in the next round.
     if (!std::is_sorted(live.begin(), live.end())) std::sort(live.begin(), live.end());
     live.erase(std::unique(live.begin(), live.end()), live.end());
-    const int side[4] = {2, 6, 0, 4};  // N, S, E, W neighbour bits
     // With no set pixel on the raster's edge (a crop's margin makes sure of
     // it), neighbours are plain index offsets.
     const bool interior = edge_is_clear(k);
@@ -157,7 +169,7 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
             for (auto i : live) {
                 if (!k.data[i] || (k.data[i] & turned_down)) continue;
                 const uint8_t c = code_of(i);
-                if ((c & (1u << side[pass])) || popcount8(c) < 2 || !kSimple[c]) {
+                if (!(kThinnable[c] & (1u << pass))) {
                     if (marks) k.data[i] |= turned_down;
                     continue;
                 }
