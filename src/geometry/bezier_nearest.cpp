@@ -389,17 +389,10 @@ void newton_terms4(const Bezier& c, Quad qx, Quad qy, Quad t, Quad& f, Quad& df)
     const Quad b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
     const Quad ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
     const Quad ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
-    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
-    const Quad w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
-    const Quad d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
-    const Quad d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
-    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
-    const Quad v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
-    const Quad d2x = s0.x * v0 + s1.x * v1;
-    const Quad d2y = s0.y * v0 + s1.y * v1;
+    const Derivatives4 d = derivatives4(c, t);
     const Quad dx = ex - qx, dy = ey - qy;
-    f = dx * d1x + dy * d1y;
-    df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+    f = dx * d.d1x + dy * d.d1y;
+    df = (d.d1x * d.d1x + d.d1y * d.d1y) + (dx * d.d2x + dy * d.d2y);
 }
 
 // Four NewtonStates side by side: step() does, in every lane not done, what

@@ -24,23 +24,15 @@ double newton_step(const Bezier& c, Vec2 p, double t, Vec2 at) {
 // the curve points C(t_i).
 void newton_steps(const Bezier& c, std::span<const Vec2> pts, std::span<const Vec2> on, std::vector<double>& t) {
     const size_t n = pts.size();
-    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
-    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
     const Quad zero = {0, 0, 0, 0}, one = {1, 1, 1, 1}, tiny = {1e-12, 1e-12, 1e-12, 1e-12};
     size_t i = 1;
     for (; i + 4 < n; i += 4) {
         const Quad tt = {t[i], t[i + 1], t[i + 2], t[i + 3]};
-        const Quad u = 1.0 - tt;
-        const Quad w0 = 3.0 * u * u, w1 = 6.0 * u * tt, w2 = 3.0 * tt * tt;
-        const Quad d1x = a0.x * w0 + a1.x * w1 + a2.x * w2;
-        const Quad d1y = a0.y * w0 + a1.y * w1 + a2.y * w2;
-        const Quad v0 = 6.0 * (1.0 - tt), v1 = 6.0 * tt;
-        const Quad d2x = s0.x * v0 + s1.x * v1;
-        const Quad d2y = s0.y * v0 + s1.y * v1;
+        const Derivatives4 d = derivatives4(c, tt);
         const Quad dx = xs4(on.data() + i) - xs4(pts.data() + i);
         const Quad dy = ys4(on.data() + i) - ys4(pts.data() + i);
-        const Quad f = dx * d1x + dy * d1y;
-        const Quad df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+        const Quad f = dx * d.d1x + dy * d.d1y;
+        const Quad df = (d.d1x * d.d1x + d.d1y * d.d1y) + (dx * d.d2x + dy * d.d2y);
         Quad next = tt - f / df;
         next = next < zero ? zero : next;
         next = one < next ? one : next;

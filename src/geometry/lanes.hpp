@@ -1,7 +1,8 @@
-// Two doubles side by side (GCC's vector extension; SSE2 on x86-64): the
-// hot per-point loops of the curve fits run two points at once, each lane
-// doing the same operations in the same order as the scalar code, so the
-// results are the same bits.
+// Doubles side by side (GCC's vector extension: SSE2 or AVX on x86-64): the
+// hot per-point loops of the curve fits and nearest-point searches run
+// several points (or a point's x and y) at once, each lane doing the same
+// operations in the same order as the scalar code, so the results are the
+// same bits.
 #pragma once
 
 #include "satinflow/geometry.hpp"
@@ -14,12 +15,24 @@ typedef double Pair __attribute__((vector_size(16)));
 typedef double Quad __attribute__((vector_size(32)));
 typedef long long QuadMask __attribute__((vector_size(32)));
 
-// The x and the y coordinates of two points.
-inline Pair xs(Vec2 a, Vec2 b) { return Pair{a.x, b.x}; }
-inline Pair ys(Vec2 a, Vec2 b) { return Pair{a.y, b.y}; }
-
 // The x and the y coordinates of four consecutive points.
 inline Quad xs4(const Vec2* p) { return Quad{p[0].x, p[1].x, p[2].x, p[3].x}; }
 inline Quad ys4(const Vec2* p) { return Quad{p[0].y, p[1].y, p[2].y, p[3].y}; }
+
+// C'(t) and C''(t) at four parameters, lane by lane what Bezier::derivative
+// and Bezier::second_derivative compute (the same operations in the same
+// order).
+struct Derivatives4 {
+    Quad d1x, d1y, d2x, d2y;
+};
+inline Derivatives4 derivatives4(const Bezier& c, Quad t) {
+    const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
+    const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
+    const Quad u = 1.0 - t;
+    const Quad w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
+    const Quad v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
+    return {a0.x * w0 + a1.x * w1 + a2.x * w2, a0.y * w0 + a1.y * w1 + a2.y * w2, s0.x * v0 + s1.x * v1,
+            s0.y * v0 + s1.y * v1};
+}
 
 }  // namespace satinflow

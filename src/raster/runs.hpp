@@ -40,22 +40,6 @@ inline int next_pixel(const uint8_t* row, int x, int w, bool set) {
     return x;
 }
 
-// The same for the pixels of two rows together: the first x' >= x where
-// (a[x'] != 0 || b[x'] != 0) == set.
-inline int next_pixel_either(const uint8_t* a, const uint8_t* b, int x, int w, bool set) {
-    if constexpr (std::endian::native == std::endian::little) {
-        while (x + 8 <= w) {
-            uint64_t u, v;
-            std::memcpy(&u, a + x, 8);
-            std::memcpy(&v, b + x, 8);
-            if (const uint64_t hit = detail::stops(u | v, set)) return x + std::countr_zero(hit) / 8;
-            x += 8;
-        }
-    }
-    while (x < w && (a[x] != 0 || b[x] != 0) != set) ++x;
-    return x;
-}
-
 // Whether no pixel on the raster's edge is set (false for rasters under
 // 3 x 3): then every set pixel's eight neighbours lie inside it, and a crop's
 // margin makes sure of that.

@@ -28,9 +28,8 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
     };
     // Row by row: first, for every pixel, the curve of its feature point
     // (-1 without one) and, in one pass the compiler runs on vectors, which
-    // of its east and south pairs pass the cheap tests (a shape pixel in the
-    // pair, two feature points, different ones, on different curves); then
-    // the few that do get the geometric test. Most pairs share a curve, and
+    // of its east and south pairs pass the cheap tests; then the few that do
+    // get the geometric test. Most pairs share a curve, and
     // deciding them without a branch each is what makes this fast.
     const int32_t* ft = feature.data();
     const uint8_t* s = shape.data.data();
@@ -40,25 +39,25 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
         const int32_t* f = ft + size_t(r) * w;
         for (int x = 0; x < w; ++x) cf[x] = f[x] >= 0 ? curve_of[size_t(f[x])] : -1;
     };
+    // Whether a pair passes the cheap tests (1) or not (0): a shape pixel in
+    // it, and two feature points, different, on different curves.
+    auto passes = [](uint8_t sa, uint8_t sb, int32_t fa, int32_t fb, int32_t ca, int32_t cb) {
+        return uint8_t(((sa | sb) != 0) & (fa != fb) & (fa >= 0) & (fb >= 0) & (ca != cb));
+    };
     curves_of_row(0, curve_here);
     for (int r = 0; r < h; ++r) {
         const int32_t* f = ft + size_t(r) * w;
         const uint8_t* sr = s + size_t(r) * w;
         const int32_t* c = curve_here.data();
         uint8_t* p = pass.data();
-        for (int x = 0; x + 1 < w; ++x)
-            p[x] = uint8_t(((sr[x] | sr[x + 1]) != 0) & (f[x] != f[x + 1]) & (f[x] >= 0) & (f[x + 1] >= 0) &
-                           (c[x] != c[x + 1]));
+        for (int x = 0; x + 1 < w; ++x) p[x] = passes(sr[x], sr[x + 1], f[x], f[x + 1], c[x], c[x + 1]);
         p[w - 1] = 0;
         if (r + 1 < h) {
             curves_of_row(r + 1, curve_below);
             const int32_t* f2 = f + w;
             const uint8_t* s2 = sr + w;
             const int32_t* c2 = curve_below.data();
-            for (int x = 0; x < w; ++x)
-                p[x] |= uint8_t((((sr[x] | s2[x]) != 0) & (f[x] != f2[x]) & (f[x] >= 0) & (f2[x] >= 0) &
-                                 (c[x] != c2[x]))
-                                << 1);
+            for (int x = 0; x < w; ++x) p[x] |= uint8_t(passes(sr[x], s2[x], f[x], f2[x], c[x], c2[x]) << 1);
         }
         const int i0 = r * w;
         for (int x = next_pixel(p, 0, w, true); x < w; x = next_pixel(p, x + 1, w, true)) {

@@ -6,12 +6,6 @@
 #include "raster/runs.hpp"
 
 namespace satinflow {
-namespace {
-
-constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-constexpr int kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
-
-}  // namespace
 
 SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, bool only_removed) {
     const int w = s.width, h = s.height;
@@ -40,6 +34,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     const int n_pixels = int(pixels.size());
     // Per slot, the slots of its skeleton neighbours in direction order
     // (-1 where there is none), so that walks never go back to the raster.
+    // The directions, counterclockwise from east (y down): E, NE, N, NW, W,
+    // SW, S, SE.
     // They are found by merging each row's pixels with those of the rows
     // above and below (all sorted by column), without a raster-sized index.
     std::vector<std::array<int32_t, 8>> neighbours(pixels.size());

@@ -65,7 +65,6 @@ constexpr std::array<uint8_t, 256> make_count_table() {
 }
 constexpr std::array<uint8_t, 256> kCount = make_count_table();
 
-
 // The directional passes' rule in one lookup: bit p of kThinnable[code] says
 // that a pixel with that neighbourhood goes in pass p (N, S, E, W borders in
 // turn: its neighbour on that side is background), being simple and no end
