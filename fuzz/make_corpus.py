@@ -374,7 +374,8 @@ def server(image_seeds):
     seeds["resew-lettering"] = "\x06\x02" + json.dumps({"zigzag_spacing": 0.5, "edits": []})
     seeds["resew-bad"] = "\x06\x00" + json.dumps({"edits": [
         {"op": "set", "shape": 9, "line": 0, "center": [1e300, -1e300], "angle_deg": 1e300}], "width_mm": 4})
-    for k, (x, y) in enumerate(((18.0, 9.0), (39.5, 20.0), (-1e300, 1e300), (0.0, -0.0), (24.0, 20.0))):
+    for k, (x, y) in enumerate(((18.0, 9.0), (39.5, 20.0), (-1e300, 1e300), (0.0, -0.0), (24.0, 20.0),
+                                 (2147483648.0, -2147483649.0), (4294967296.0 + 18, 20.0))):
         seeds[f"point-{k}"] = b"\x07" + bytes([k % 3]) + struct.pack("<dd", x, y)
     for name in ("grey8.png", "palette-trns.png", "plain.pbm", "raw16.ppm", "truncated-idat.png"):
         data = image_seeds[name]

@@ -137,6 +137,19 @@ for h in "${harnesses[@]}"; do
 done
 [ "$keep" = 1 ] && [ "$replay" = 0 ] && echo "fuzz.sh: grown corpus in $work/corpus"
 if [ "$failed" = 1 ]; then
+  # What each finding was, in the output itself (a CI log keeps nothing
+  # else): the sanitizer's or libFuzzer's report and the input, in base64.
+  for h in "${harnesses[@]}"; do
+    [ "$(awk '{print $4}' "$work/$h.result")" = 0 ] && continue
+    echo "---- $h: the end of $artifacts/$h.log" >&2
+    tail -n 80 "$artifacts/$h.log" >&2
+    find "$artifacts" -maxdepth 1 -newer "$work/$h.start" -name "$h-*" \
+      \( -name "*crash-*" -o -name "*leak-*" -o -name "*timeout-*" -o -name "*oom-*" \) | sort | while read -r f; do
+      echo "---- $f ($(wc -c < "$f") bytes), base64:" >&2
+      head -c 16384 "$f" | base64 -w 0 >&2
+      echo >&2
+    done
+  done
   echo "fuzz.sh: findings in $artifacts/ (logs: $artifacts/<harness>.log)" >&2
   exit 1
 fi

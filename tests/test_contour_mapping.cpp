@@ -234,6 +234,27 @@ TEST(Query, AgreesWithBruteForce) {
     EXPECT_TRUE(at.left || at.right);
 }
 
+TEST(Query, FarPointsGetTheNearestChainPixel) {
+    // Any finite point may be asked (the workbench's mouse tool): points
+    // whose coordinates an int cannot hold, or can only just, get the
+    // brute-force nearest skeleton pixel.
+    auto r = skeleton_file("mpeg7/bat-1.png");
+    const auto& s = largest(r);
+    ShapeQuery q(s);
+    const double inside = 4294967296.0 + s.origin.x + s.mask.width / 2;  // inside the crop modulo 2^32
+    const double far[] = {2147483648.0, -2147483649.0, 2147483647.0 + s.origin.x, inside, 4e9, -1e15, 1e18};
+    for (double a : far)
+        for (Vec2 p : {Vec2{a, 0}, Vec2{0, a}, Vec2{a, a}, Vec2{-a, 3}}) {
+            Pixel want = s.skeleton_pixels.front();
+            for (auto& sp : s.skeleton_pixels)
+                if (norm2(sp.vec() - p) < norm2(want.vec() - p)) want = sp;
+            const ChainPoint cp = q.nearest_chain_pixel(p);
+            EXPECT_EQ(cp.pixel.x, want.x) << p.x << " " << p.y;
+            EXPECT_EQ(cp.pixel.y, want.y) << p.x << " " << p.y;
+            EXPECT_GE(cp.chain, 0);
+        }
+}
+
 TEST(Reconstruction, EqualsBruteForce) {
     std::mt19937 rng(11);
     for (int k = 0; k < 200; ++k) {

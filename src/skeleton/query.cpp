@@ -73,9 +73,12 @@ ChainPoint ShapeQuery::nearest_chain_pixel(Vec2 p) const {
     const ShapeSkeleton& s = *impl_->shape;
     ChainPoint out;
     if (s.skeleton_pixels.empty()) return out;
-    const int lx = int(std::lround(p.x)) - s.origin.x, ly = int(std::lround(p.y)) - s.origin.y;
+    // The rounded point in the crop, compared as doubles: p may be any
+    // finite number, far outside what an int holds.
+    const double fx = std::round(p.x) - s.origin.x, fy = std::round(p.y) - s.origin.y;
     Pixel best;
-    if (lx >= 0 && ly >= 0 && lx < s.mask.width && ly < s.mask.height) {
+    if (fx >= 0 && fy >= 0 && fx < s.mask.width && fy < s.mask.height) {
+        const int lx = int(fx), ly = int(fy);
         best = s.global_pixel(impl_->nearest_skeleton_pixel[size_t(ly) * s.mask.width + lx]);
         // The grid answer is exact for the rounded point; check its neighbours'
         // answers for the true point.
