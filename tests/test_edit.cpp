@@ -137,6 +137,21 @@ TEST(EditDirectionLines, RefusedEditLeavesTheDesignAsItWas) {
     }
 }
 
+TEST(EditDirectionLines, FarCentresAreOutsideTheShape) {
+    // A centre may be any finite number: one 2^32 pixels past a shape pixel
+    // (the same pixel modulo an int) or past what an int holds is outside.
+    DigitizeResult r = digitize_mask(t_shape());
+    for (Vec2 c : {Vec2{80 + 4294967296.0, 110}, Vec2{80, 110 - 4294967296.0}, Vec2{2147483648.0, 110},
+                   Vec2{-2147483649.0, 110}, Vec2{80, -1e300}}) {
+        try {
+            edit_direction_lines(r.design, r.skeleton, {{EditOp::add, 0, -1, c, 90}});
+            ADD_FAILURE() << "accepted " << c.x << " " << c.y;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("not inside shape"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(EditDirectionLines, EditedDesignSewsDifferently) {
     DigitizeResult r = digitize_mask(t_shape());
     const StitchPlan before = sew_design(r.design);

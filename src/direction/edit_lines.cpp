@@ -6,6 +6,7 @@
 #include <string>
 
 #include "direction/ray_cast.hpp"
+#include "geometry/crop_cell.hpp"
 #include "geometry/curve_index.hpp"
 #include "satinflow/edit.hpp"
 #include "satinflow/error.hpp"
@@ -20,9 +21,8 @@ namespace {
 
 // The region of the pixel at p, -1 outside the shape.
 int region_at(const ShapeDesign& d, Vec2 p) {
-    const int x = int(std::lround(p.x)) - d.origin.x, y = int(std::lround(p.y)) - d.origin.y;
-    if (x < 0 || y < 0 || x >= d.width || y >= d.height) return -1;
-    return d.labels[size_t(y) * size_t(d.width) + size_t(x)];
+    const std::optional<Pixel> c = crop_cell(p, d.origin, d.width, d.height);
+    return c ? d.labels[size_t(c->y) * size_t(d.width) + size_t(c->x)] : -1;
 }
 
 // Ids are indices: after a deletion the lines after it move down by one,

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "geometry/crop_cell.hpp"
 #include "geometry/curve_index.hpp"
 #include "skeleton/feature_transform.hpp"
 
@@ -73,12 +74,9 @@ ChainPoint ShapeQuery::nearest_chain_pixel(Vec2 p) const {
     const ShapeSkeleton& s = *impl_->shape;
     ChainPoint out;
     if (s.skeleton_pixels.empty()) return out;
-    // The rounded point in the crop, compared as doubles: p may be any
-    // finite number, far outside what an int holds.
-    const double fx = std::round(p.x) - s.origin.x, fy = std::round(p.y) - s.origin.y;
     Pixel best;
-    if (fx >= 0 && fy >= 0 && fx < s.mask.width && fy < s.mask.height) {
-        const int lx = int(fx), ly = int(fy);
+    if (const std::optional<Pixel> cell = crop_cell(p, s.origin, s.mask.width, s.mask.height)) {
+        const int lx = cell->x, ly = cell->y;
         best = s.global_pixel(impl_->nearest_skeleton_pixel[size_t(ly) * s.mask.width + lx]);
         // The grid answer is exact for the rounded point; check its neighbours'
         // answers for the true point.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/crop_cell.hpp"
 #include "satinflow/sew.hpp"
 #include "stitch/column.hpp"
 #include "stitch/fill.hpp"
@@ -25,8 +26,8 @@ Vec2 unit(Vec2 v) {
 }
 
 bool inside(const ShapeDesign& s, Vec2 p) {
-    const int x = int(std::lround(p.x)) - s.origin.x, y = int(std::lround(p.y)) - s.origin.y;
-    return x >= 0 && y >= 0 && x < s.width && y < s.height && s.labels[size_t(y) * s.width + x] >= 0;
+    const std::optional<Pixel> c = crop_cell(p, s.origin, s.width, s.height);
+    return c && s.labels[size_t(c->y) * size_t(s.width) + size_t(c->x)] >= 0;
 }
 
 // Whether the straight way from a to b stays in the shape.
@@ -58,6 +59,8 @@ bool stays_inside(const ShapeDesign& s, const NeedlePath& p) {
 // unit square around its centre).
 bool within(const ShapeDesign& s, Vec2 p, double tol) {
     if (inside(s, p)) return true;
+    const double lx = p.x - s.origin.x, ly = p.y - s.origin.y, m = tol + 1;
+    if (!(lx > -m && ly > -m && lx < s.width + m && ly < s.height + m)) return false;  // also keeps the ints below small
     const int r = int(std::ceil(tol + 0.5));
     const int cx = int(std::lround(p.x)), cy = int(std::lround(p.y));
     for (int y = cy - r; y <= cy + r; ++y)
