@@ -240,26 +240,45 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
     // the background and from its segment boundaries), across its skeleton,
     // turned until it crosses nothing. A region where no such line exists
     // keeps none (the thesis's error 4) rather than a crossing (error 3).
-    const int w = s.mask.width, h = s.mask.height;
+    const int w = s.mask.width;
     constexpr size_t fill_points = 8;  // deepest points tried, each 12 turns
+    // A region's pixels (crop indices, raster order), from a scan of the
+    // box around its outline (which encloses it) rather than of the crop.
+    const int h = s.mask.height;
+    auto pixels_of = [&](const Region& reg) {
+        int x0 = 0, y0 = 0, x1 = w - 1, y1 = h - 1;
+        Box box;
+        for (const auto& loop : reg.outline)
+            for (const Vec2& q : loop) box.add(q);
+        if (box.lo.x <= box.hi.x) {  // corners at pixel centres -+ 0.5; rounded outwards, kept in the crop
+            auto in = [](double v, int n) { return std::clamp(v, -1.0, double(n)); };
+            x0 = std::max(x0, int(std::floor(in(box.lo.x - s.origin.x, w))));
+            y0 = std::max(y0, int(std::floor(in(box.lo.y - s.origin.y, h))));
+            x1 = std::min(x1, int(std::ceil(in(box.hi.x - s.origin.x, w))));
+            y1 = std::min(y1, int(std::ceil(in(box.hi.y - s.origin.y, h))));
+        }
+        std::vector<int32_t> out;
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x)
+                if (regions.labels[size_t(y) * w + x] == reg.id) out.push_back(y * w + x);
+        return out;
+    };
     for (auto& reg : regions.regions) {
         bool has = false;
         for (const auto& l : b.lines) has = has || l.region == reg.id;
         if (has) continue;
         std::vector<std::pair<double, Pixel>> depths;  // (depth, pixel), deepest first
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (regions.labels[size_t(y) * w + x] != reg.id) continue;
-                const Pixel p{x + s.origin.x, y + s.origin.y};
-                double d = view.radius(p);
-                for (int sid : reg.segment_boundaries) {
-                    const auto& sb = seg.boundaries[sid];
-                    const Vec2 ab = sb.b.pos - sb.a.pos;
-                    const double u = std::clamp(dot(p.vec() - sb.a.pos, ab) / std::max(1e-12, norm2(ab)), 0.0, 1.0);
-                    d = std::min(d, distance(p.vec(), sb.a.pos + ab * u));
-                }
-                depths.push_back({d, p});
+        for (const int32_t i : pixels_of(reg)) {
+            const Pixel p{i % w + s.origin.x, i / w + s.origin.y};
+            double d = view.radius(p);
+            for (int sid : reg.segment_boundaries) {
+                const auto& sb = seg.boundaries[sid];
+                const Vec2 ab = sb.b.pos - sb.a.pos;
+                const double u = std::clamp(dot(p.vec() - sb.a.pos, ab) / std::max(1e-12, norm2(ab)), 0.0, 1.0);
+                d = std::min(d, distance(p.vec(), sb.a.pos + ab * u));
             }
+            depths.push_back({d, p});
+        }
         // Deepest first; among equals the first in raster order.
         std::stable_sort(depths.begin(), depths.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
         std::vector<Pixel> points;  // at least 2 px apart

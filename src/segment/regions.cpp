@@ -30,6 +30,14 @@ void digital_line(Vec2 a, Vec2 b, Visit visit) {
     }
 }
 
+// Whether the n labels from a and from b are equal, one by one (no early
+// exit: the loop runs on vectors).
+bool same_labels(const int32_t* a, const int32_t* b, int n) {
+    int32_t diff = 0;
+    for (int k = 0; k < n; ++k) diff |= a[k] ^ b[k];
+    return diff == 0;
+}
+
 }  // namespace
 
 // A directed pixel edge between corners as one number: its start corner's
@@ -49,9 +57,11 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
     auto add = [&](int v, int x0, int y0, EdgeDirection d) {
         if (v >= 0 && v < regions) edges[v].push_back(uint64_t(y0 * stride + x0) << 2 | uint64_t(d));
     };
-    // Horizontal edges between rows y - 1 and y (rows -1 and h are outside),
-    // then vertical edges between columns x - 1 and x: each place where the
-    // label changes is the edge of the pixels on both sides.
+    // Per row y: the horizontal edges between rows y - 1 and y (rows -1 and
+    // h are outside), then the vertical edges between the columns of row y
+    // (one sweep, so each row is read while it is in cache): each place
+    // where the label changes is the edge of the pixels on both sides. (The
+    // order does not matter: each region's edges are sorted below.)
     const std::vector<int32_t> outside(size_t(w), -1);
     constexpr int kChunk = 32;  // pixels compared at once before looking closer
     for (int y = 0; y <= h; ++y) {
@@ -59,16 +69,15 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
         const int32_t* cur = y < h ? &labels[size_t(y) * w] : outside.data();
         for (int x0 = 0; x0 < w; x0 += kChunk) {
             const int x1 = std::min(w, x0 + kChunk);
-            if (std::equal(up + x0, up + x1, cur + x0)) continue;  // most of a row is
+            if (same_labels(up + x0, cur + x0, x1 - x0)) continue;  // most of a row is
             for (int x = x0; x < x1; ++x) {
                 if (up[x] == cur[x]) continue;
                 add(cur[x], x, y, kRight);    // top edge of (x, y)
                 add(up[x], x + 1, y, kLeft);  // bottom edge of (x, y - 1)
             }
         }
-    }
-    for (int y = 0; y < h; ++y) {
-        const int32_t* row = &labels[size_t(y) * w];
+        if (y == h) break;
+        const int32_t* row = cur;
         auto vertical = [&](int x) {
             const int32_t left = x > 0 ? row[x - 1] : -1, right = x < w ? row[x] : -1;
             if (left == right) return;
@@ -79,7 +88,7 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
         vertical(w);
         for (int x0 = 1; x0 < w; x0 += kChunk) {
             const int x1 = std::min(w, x0 + kChunk);
-            if (std::equal(row + x0 - 1, row + x1 - 1, row + x0)) continue;
+            if (same_labels(row + x0 - 1, row + x0, x1 - x0)) continue;
             for (int x = x0; x < x1; ++x) vertical(x);
         }
     }
@@ -151,6 +160,11 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
     Mask free = s.mask;  // the shape less the cut pixels
     auto at = [&](int x, int y) -> int32_t& { return lab[size_t(y) * w + x]; };
     auto valid = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
+    // A run's pixels all set to v (the count taken once: a store to a label
+    // could otherwise be a store to the run's own ends).
+    auto paint = [&](const Run& r, int32_t v) {
+        std::fill_n(lab.begin() + (ptrdiff_t(r.y) * w + r.x0), r.x1 - r.x0 + 1, v);
+    };
 
     // Cut lines, each extended past its ends until it meets the background.
     std::vector<std::vector<int32_t>> cut_pixels(boundaries.size());
@@ -193,7 +207,7 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
         }
         const int id = comp_of_run[f];
         const Run& r = runs.runs[i];
-        for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = id;
+        paint(r, id);
         comp_area[id] += r.x1 - r.x0 + 1;
     }
     // Parts that touch only at a corner are one region unless a cut passes
@@ -235,8 +249,7 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
                 }
             for (int r = 0; r < next; ++r) area[id[root(r)]] += comp_area[r];
             for (const Run& r : runs.runs) {
-                const int v = id[root(at(r.x0, r.y))];
-                for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = v;
+                paint(r, id[root(at(r.x0, r.y))]);
             }
             next = k;
             comp_area = std::move(area);
@@ -343,8 +356,7 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
             remap[r] = id_of_root[top];
         }
         for (const Run& r : runs.runs) {
-            const int v = remap[at(r.x0, r.y)];
-            for (int x = r.x0; x <= r.x1; ++x) at(x, r.y) = v;
+            paint(r, remap[at(r.x0, r.y)]);
         }
         for (int32_t i : cuts) lab[i] = remap[lab[i]];
         next = k;
