@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/crossings.hpp"
 #include "geometry/segment_crossings.hpp"
 #include "check/quality_json.hpp"
 #include "satinflow/check.hpp"
@@ -375,6 +376,43 @@ TEST(CheckCrossings, DegenerateIntegerSegmentsMatchExactBruteForce) {
         EXPECT_EQ(check_design(segments_design(s)).error3_crossings, expected) << "round " << round;
         EXPECT_EQ(grid_pairs(s), brute_force_pairs(s));
     }
+}
+
+TEST(CheckCrossings, BoxTestAgreesWithThePairTest) {
+    // segments_cross answers far-apart pairs from their boxes alone; it must
+    // agree with segment_crossing on every pair, most of all on pairs that
+    // nearly touch: collinear continuations, T-touches and near misses with
+    // gaps around the tolerance, at several angles and positions.
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> pos(-300, 300), ang(0, 2 * std::numbers::pi), len(0.5, 40);
+    const double tol = crossing_tolerance_px;
+    const double gaps[] = {-3 * tol, -tol, 0, 0.5 * tol, tol, 1.5 * tol, 2 * tol, 3 * tol, 4 * tol, 5 * tol, 1e-4};
+    std::vector<StraightSegment> s;
+    for (int i = 0; i < 120; ++i) {
+        // Every third base axis-parallel: its box is flat, so offsets under
+        // the tolerance leave the boxes apart.
+        const Vec2 axes[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+        const double t = ang(rng);
+        const Vec2 a{pos(rng), pos(rng)}, d = i % 3 == 0 ? axes[i / 3 % 4] : Vec2{std::cos(t), std::sin(t)};
+        const Vec2 n{-d.y, d.x};
+        const StraightSegment base{a, a + d * len(rng)};
+        s.push_back(base);
+        for (double g : gaps) {
+            s.push_back({base.b + d * g, base.b + d * (g + len(rng))});                       // collinear, after a gap
+            s.push_back({base.b + d * g + n * 0.01, base.b + d * g - n * 0.01});              // across the end
+            s.push_back({base.b + d * g + n * g, base.b + d * (g + len(rng)) + n * g});        // beside, offset
+            s.push_back({base.a + n * g, base.a + n * (g + len(rng))});                        // a T at the start
+            s.push_back({(base.a + base.b) * 0.5 + n * g, base.b + d * len(rng) + n * g});   // overlapping, offset
+        }
+    }
+    int crossing = 0;
+    for (size_t i = 0; i < s.size(); ++i)
+        for (size_t j = i + 1; j < s.size(); ++j) {
+            const bool want = segment_crossing(s[i], s[j]).has_value();
+            crossing += want;
+            ASSERT_EQ(segments_cross(s[i].a, s[i].b, s[j].a, s[j].b), want) << i << " " << j;
+        }
+    EXPECT_GT(crossing, 500);  // the set has crossings and overlaps, not only misses
 }
 
 TEST(CheckCrossings, CollinearPiecesWithRounding) {

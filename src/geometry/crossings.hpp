@@ -2,6 +2,7 @@
 // crossings goes first, until none cross).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "geometry/segment_crossings.hpp"
@@ -10,8 +11,14 @@
 namespace satinflow {
 
 // Whether segments a0-a1 and b0-b1 cross (segment_crossing's rule: a point
-// interior to both, or a collinear overlap).
+// interior to both, or a collinear overlap). Segments whose boxes lie
+// farther apart than the tolerance share no point, so most pairs are
+// answered by comparisons alone.
 inline bool segments_cross(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+    constexpr double pad = 4 * crossing_tolerance_px;
+    if (std::fmax(a0.x, a1.x) + pad < std::fmin(b0.x, b1.x) || std::fmax(b0.x, b1.x) + pad < std::fmin(a0.x, a1.x) ||
+        std::fmax(a0.y, a1.y) + pad < std::fmin(b0.y, b1.y) || std::fmax(b0.y, b1.y) + pad < std::fmin(a0.y, a1.y))
+        return false;
     return segment_crossing({a0, a1}, {b0, b1}).has_value();
 }
 
