@@ -279,8 +279,17 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
             }
             depths.push_back({d, p});
         }
-        // Deepest first; among equals the first in raster order.
-        std::stable_sort(depths.begin(), depths.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        // Deepest first; among equals the first in raster order. Only the
+        // head of that order can matter: each point taken below rules out at
+        // most its four 4-neighbours, so the first 5 * fill_points candidates
+        // always hold fill_points points (or all there are).
+        const size_t head = std::min(depths.size(), 5 * fill_points);
+        std::partial_sort(depths.begin(), depths.begin() + ptrdiff_t(head), depths.end(),
+                          [](const auto& a, const auto& b) {
+                              if (a.first != b.first) return a.first > b.first;
+                              return a.second.y != b.second.y ? a.second.y < b.second.y : a.second.x < b.second.x;
+                          });
+        depths.resize(head);
         std::vector<Pixel> points;  // at least 2 px apart
         for (const auto& [d, p] : depths) {
             if (points.size() == fill_points) break;

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <set>
 #include <utility>
 
 #include "raster/runs.hpp"
@@ -108,10 +107,11 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
             if (used[start]) continue;
             loop.clear();
             int e = start;
+            // The corner the edge starts from; each next edge starts where
+            // the last ended.
+            int x0 = int(int64_t(ev[e] >> 2) % stride), y0 = int(int64_t(ev[e] >> 2) / stride);
             while (!used[e]) {
                 used[e] = 1;
-                const int64_t from = int64_t(ev[e] >> 2);
-                const int x0 = int(from % stride), y0 = int(from / stride);
                 loop.push_back({x0, y0});
                 const int d = int(ev[e] & 3), dx = kEdgeDx[d], dy = kEdgeDy[d];
                 const int64_t key = (y0 + dy) * stride + x0 + dx;
@@ -126,15 +126,17 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
                 }
                 if (pick < 0) break;
                 e = pick;
+                x0 += dx;
+                y0 += dy;
             }
             // Keep the corners only.
             std::vector<Vec2> pts;
             double area2 = 0;
             const size_t n = loop.size();
             for (size_t i = 0; i < n; ++i) {
-                const auto& p = loop[(i + n - 1) % n];
+                const auto& p = loop[i > 0 ? i - 1 : n - 1];
                 const auto& c = loop[i];
-                const auto& q = loop[(i + 1) % n];
+                const auto& q = loop[i + 1 < n ? i + 1 : 0];
                 area2 += double(c.first) * q.second - double(q.first) * c.second;
                 const bool straight =
                     (c.first - p.first) * (q.second - c.second) == (c.second - p.second) * (q.first - c.first);
@@ -367,7 +369,12 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
     // Areas from the runs and the cut pixels; neighbours meet only
     // where a cut was (components are 4-separated by the cuts).
     out.regions.resize(next);
-    std::vector<std::set<int>> nb(next), sb_of(next), curves_of(next);
+    // Per region, ids gathered with repeats (a repeat of the last one is
+    // not kept), then sorted and made unique.
+    std::vector<std::vector<int>> nb(next), sb_of(next), curves_of(next);
+    auto note = [](std::vector<int>& list, int id) {
+        if (list.empty() || list.back() != id) list.push_back(id);
+    };
     auto grow = [&](int v, int x0, int x1, int) { out.regions[v].area += x1 - x0 + 1; };
     for (size_t i = 0; i < runs.runs.size(); ++i) {
         const Run& r = runs.runs[i];
@@ -381,8 +388,8 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
             if (!valid(nx[k], ny[k])) continue;
             const int o = at(nx[k], ny[k]);
             if (o >= 0 && o != v) {
-                nb[v].insert(o);
-                nb[o].insert(v);
+                note(nb[v], o);
+                note(nb[o], v);
             }
         }
     }
@@ -392,7 +399,7 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx)
                     if (valid(cx + dx, cy + dy) && at(cx + dx, cy + dy) >= 0)
-                        sb_of[at(cx + dx, cy + dy)].insert(boundaries[k].id);
+                        note(sb_of[at(cx + dx, cy + dy)], boundaries[k].id);
         }
     for (const auto& c : s.curves) {
         const auto& chain = s.chains[c.chain];
@@ -400,15 +407,19 @@ RegionMap build_regions(const SkeletonView& view, const std::vector<SegmentBound
             const Pixel p = chain.pixels[(c.first + k) % chain.pixels.size()];
             if (!view.in_crop(p)) continue;
             const int v = lab[s.local_index(p)];
-            if (v >= 0) curves_of[v].insert(c.id);
+            if (v >= 0) note(curves_of[v], c.id);
         }
     }
     for (int r = 0; r < next; ++r) {
         Region& reg = out.regions[r];
         reg.id = r;
-        reg.neighbours.assign(nb[r].begin(), nb[r].end());
-        reg.segment_boundaries.assign(sb_of[r].begin(), sb_of[r].end());
-        reg.skeleton_curves.assign(curves_of[r].begin(), curves_of[r].end());
+        for (auto* list : {&nb[r], &sb_of[r], &curves_of[r]}) {
+            std::sort(list->begin(), list->end());
+            list->erase(std::unique(list->begin(), list->end()), list->end());
+        }
+        reg.neighbours = std::move(nb[r]);
+        reg.segment_boundaries = std::move(sb_of[r]);
+        reg.skeleton_curves = std::move(curves_of[r]);
     }
     auto outlines = region_outlines(lab, w, h, next, s.origin);
     for (int r = 0; r < next; ++r) out.regions[r].outline = std::move(outlines[r]);
