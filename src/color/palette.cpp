@@ -14,11 +14,13 @@ namespace satinflow {
 std::vector<uint8_t> flat_pixels(const ColorRaster& r, int step) {
     const int w = r.width, h = r.height;
     std::vector<uint8_t> flat(size_t(w) * h, 0);
+    // Every channel within step; written without branches (and the pairs
+    // below with & rather than &&), so that the loops run on vectors.
     auto close = [&](uint32_t a, uint32_t b) {
-        if (a == b) return true;
-        for (int s = 0; s < 24; s += 8)
-            if (std::abs(int((a >> s) & 0xff) - int((b >> s) & 0xff)) > step) return false;
-        return true;
+        const int dr = std::abs(int(a >> 16 & 0xff) - int(b >> 16 & 0xff));
+        const int dg = std::abs(int(a >> 8 & 0xff) - int(b >> 8 & 0xff));
+        const int db = std::abs(int(a & 0xff) - int(b & 0xff));
+        return uint8_t((dr <= step) & (dg <= step) & (db <= step));
     };
     if (w < 3 || h < 3) return flat;
     // Each pair of neighbours compared once: `right[x]` for (x, y) and
@@ -28,7 +30,7 @@ std::vector<uint8_t> flat_pixels(const ColorRaster& r, int step) {
         const size_t row = size_t(y) * w;
         for (int x = 0; x < w; ++x) {
             const size_t i = row + x;
-            d[x] = r.opaque[i] && r.opaque[i + w] && close(r.rgb[i], r.rgb[i + w]);
+            d[x] = r.opaque[i] & r.opaque[i + w] & close(r.rgb[i], r.rgb[i + w]);
         }
     };
     pairs(0, down_above);
@@ -36,8 +38,12 @@ std::vector<uint8_t> flat_pixels(const ColorRaster& r, int step) {
         const size_t row = size_t(y) * w;
         pairs(y, down);
         for (int x = 0; x + 1 < w; ++x)
-            right[x] = r.opaque[row + x] && r.opaque[row + x + 1] && close(r.rgb[row + x], r.rgb[row + x + 1]);
-        for (int x = 1; x + 1 < w; ++x) flat[row + x] = right[x - 1] && right[x] && down_above[x] && down[x];
+            right[x] = r.opaque[row + x] & r.opaque[row + x + 1] & close(r.rgb[row + x], r.rgb[row + x + 1]);
+        uint8_t* __restrict out = flat.data() + row;  // (bytes may alias anything: say they do not)
+        const uint8_t* __restrict rt = right.data();
+        const uint8_t* __restrict da = down_above.data();
+        const uint8_t* __restrict dn = down.data();
+        for (int x = 1; x + 1 < w; ++x) out[x] = rt[x - 1] & rt[x] & da[x] & dn[x];
         down_above.swap(down);
     }
     return flat;

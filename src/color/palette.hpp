@@ -31,7 +31,7 @@ inline Rgb8 unpack(uint32_t v) { return {uint8_t(v >> 16), uint8_t(v >> 8), uint
 struct ColorRaster {
     int width = 0, height = 0;
     std::vector<uint32_t> rgb;
-    std::vector<uint8_t> opaque;
+    std::vector<uint8_t> opaque;  // 1 opaque, 0 not (flat_pixels combines the flags bitwise)
 };
 
 // Whether a pixel's four neighbours are all opaque and within `step` (the

@@ -119,8 +119,17 @@ bool alpha_varies(const Image& image) {
     if (!image.has_alpha() || image.samples.empty()) return false;
     const int channels = image.channels;
     const uint16_t first = image.samples[channels - 1];
-    for (size_t i = channels - 1; i < image.samples.size(); i += channels)
-        if (image.samples[i] != first) return true;
+    // Blocks of pixels compared without an exit inside (so on vectors),
+    // then the block's verdict.
+    const uint16_t* a = image.samples.data() + (channels - 1);
+    const size_t n = image.samples.size() / size_t(channels);
+    constexpr size_t kBlock = 512;
+    for (size_t i0 = 0; i0 < n; i0 += kBlock) {
+        const size_t i1 = std::min(n, i0 + kBlock);
+        uint16_t diff = 0;
+        for (size_t i = i0; i < i1; ++i) diff |= uint16_t(a[i * size_t(channels)] ^ first);
+        if (diff) return true;
+    }
     return false;
 }
 

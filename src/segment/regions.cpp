@@ -93,14 +93,21 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
     }
     std::vector<std::vector<std::vector<Vec2>>> out(regions);
     std::vector<std::pair<int, int>> loop;
-    // The first edge (in key order) leaving each corner, for the region
-    // being chained; reset after it.
-    std::vector<int32_t> first_out(size_t(stride) * (h + 1), -1);
+    // Per region, where each corner row's edges begin in its sorted list
+    // (row_first[y - y_lo] for the rows y_lo .. y_hi + 1 that it spans): the
+    // edges leaving a corner are found by a binary search within its row,
+    // with no corner-sized table to fill.
+    std::vector<int32_t> row_first;
     for (int v = 0; v < regions; ++v) {
         auto& ev = edges[v];
         std::sort(ev.begin(), ev.end());
         const int n_edges = int(ev.size());
-        for (int i = n_edges - 1; i >= 0; --i) first_out[ev[i] >> 2] = i;
+        if (n_edges == 0) continue;
+        const int y_lo = int(int64_t(ev.front() >> 2) / stride), y_hi = int(int64_t(ev.back() >> 2) / stride);
+        row_first.assign(size_t(y_hi - y_lo) + 2, n_edges);
+        row_first[0] = 0;
+        for (int i = 0, y = y_lo; i < n_edges; ++i)
+            while (int64_t(ev[i] >> 2) >= (y + 1) * stride) row_first[size_t(++y - y_lo)] = i;
         std::vector<char> used(ev.size(), 0);
         std::vector<std::vector<Vec2>> outer, holes;
         for (int start = 0; start < n_edges; ++start) {
@@ -118,8 +125,14 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
                 // Where two edges leave a corner (pixels touching diagonally),
                 // turn right, so 4-connected parts get loops of their own.
                 int pick = -1;
-                for (int cand = first_out[key]; cand >= 0 && cand < n_edges && int64_t(ev[cand] >> 2) == key;
-                     ++cand) {
+                const int cy = y0 + dy;
+                int cand = n_edges;
+                if (cy >= y_lo && cy <= y_hi) {
+                    const auto row = ev.begin() + row_first[size_t(cy - y_lo)],
+                               row_end = ev.begin() + row_first[size_t(cy - y_lo) + 1];
+                    cand = int(std::lower_bound(row, row_end, uint64_t(key) << 2) - ev.begin());
+                }
+                for (; cand < n_edges && int64_t(ev[cand] >> 2) == key; ++cand) {
                     if (used[cand] && cand != start) continue;
                     const int cd = int(ev[cand] & 3);
                     if (pick < 0 || dx * kEdgeDy[cd] - dy * kEdgeDx[cd] > 0) pick = cand;
@@ -147,7 +160,6 @@ std::vector<std::vector<std::vector<Vec2>>> region_outlines(const std::vector<in
         }
         for (auto& hl : holes) outer.push_back(std::move(hl));
         out[v] = std::move(outer);
-        for (const uint64_t ed : ev) first_out[ed >> 2] = -1;
     }
     return out;
 }
