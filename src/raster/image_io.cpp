@@ -85,11 +85,14 @@ struct PngHeader {
     int color_type;      // as stored in the file
     int channels;        // after the transforms
     size_t row_bytes;    // after the transforms
+    bool eight_bit;      // rows come as 8-bit samples, widened to 16 bits by the caller
 };
 
 // Reads the chunks up to the image data and sets up the transforms that turn
-// every format into 8-bit-free, native-endian 16-bit samples. Returns false on
-// a libpng error (the message is in the PngState).
+// every format into native-endian 16-bit samples: 16-bit files by libpng,
+// 8-bit and smaller ones (not interlaced) as 8-bit rows that the caller
+// widens (v * 257, as libpng would, but on vectors). Returns false on a
+// libpng error (the message is in the PngState).
 bool png_read_header(png_structp png, png_infop info, PngHeader* header) {
     if (setjmp(png_jmpbuf(png))) return false;
 
@@ -105,8 +108,11 @@ bool png_read_header(png_structp png, png_infop info, PngHeader* header) {
     // Palette -> RGB, grey < 8 bits -> 8 bits, tRNS -> alpha channel, then
     // 8 -> 16 bits (by replicating the byte: v * 257, so 255 -> 65535).
     png_set_expand(png);
-    png_set_expand_16(png);
-    if constexpr (std::endian::native == std::endian::little) png_set_swap(png);
+    header->eight_bit = header->bit_depth < 16 && png_get_interlace_type(png, info) == PNG_INTERLACE_NONE;
+    if (!header->eight_bit) {
+        png_set_expand_16(png);
+        if constexpr (std::endian::native == std::endian::little) png_set_swap(png);
+    }
     png_set_interlace_handling(png);
     png_read_update_info(png, info);
 
@@ -120,6 +126,19 @@ bool png_read_header(png_structp png, png_infop info, PngHeader* header) {
 bool png_read_pixels(png_structp png, png_bytepp rows) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_read_image(png, rows);
+    png_read_end(png, nullptr);
+    return true;
+}
+
+// The same for 8-bit rows: each read into `row` (row_samples bytes), then
+// widened into its 16-bit row of `out`.
+bool png_read_pixels_8(png_structp png, uint8_t* row, size_t row_samples, uint16_t* out, png_uint_32 height) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    for (png_uint_32 y = 0; y < height; ++y) {
+        png_read_row(png, row, nullptr);
+        uint16_t* dst = out + size_t(y) * row_samples;
+        for (size_t i = 0; i < row_samples; ++i) dst[i] = uint16_t(row[i] * 257u);
+    }
     png_read_end(png, nullptr);
     return true;
 }
@@ -280,7 +299,7 @@ Image decode_png(const uint8_t* data, size_t size, const LoadOptions& options) {
 
     const int channels = header.channels;
     const size_t row_samples = size_t(header.width) * channels;
-    if (channels < 1 || channels > 4 || header.row_bytes != row_samples * sizeof(uint16_t))
+    if (channels < 1 || channels > 4 || header.row_bytes != row_samples * (header.eight_bit ? 1 : sizeof(uint16_t)))
         throw InputError("invalid PNG data: unsupported pixel layout");
 
     Image image;
@@ -288,6 +307,12 @@ Image decode_png(const uint8_t* data, size_t size, const LoadOptions& options) {
     image.height = int(header.height);
     image.channels = channels;
     image.samples.resize(row_samples * header.height);
+    if (header.eight_bit) {
+        std::vector<uint8_t> row(row_samples);
+        if (!png_read_pixels_8(reader.png, row.data(), row_samples, image.samples.data(), header.height))
+            throw_png_error(state);
+        return image;
+    }
     std::vector<png_bytep> rows(header.height);
     for (size_t y = 0; y < header.height; ++y)
         rows[y] = reinterpret_cast<png_bytep>(image.samples.data() + y * row_samples);
