@@ -267,8 +267,10 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
         bool has = false;
         for (const auto& l : b.lines) has = has || l.region == reg.id;
         if (has) continue;
+        const std::vector<int32_t> pixels = pixels_of(reg);
         std::vector<std::pair<double, Pixel>> depths;  // (depth, pixel), deepest first
-        for (const int32_t i : pixels_of(reg)) {
+        depths.reserve(pixels.size());
+        for (const int32_t i : pixels) {
             const Pixel p{i % w + s.origin.x, i / w + s.origin.y};
             double d = view.radius(p);
             for (int sid : reg.segment_boundaries) {
@@ -284,12 +286,13 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
         // most its four 4-neighbours, so the first 5 * fill_points candidates
         // always hold fill_points points (or all there are).
         const size_t head = std::min(depths.size(), 5 * fill_points);
-        std::partial_sort(depths.begin(), depths.begin() + ptrdiff_t(head), depths.end(),
-                          [](const auto& a, const auto& b) {
-                              if (a.first != b.first) return a.first > b.first;
-                              return a.second.y != b.second.y ? a.second.y < b.second.y : a.second.x < b.second.x;
-                          });
+        auto deeper = [](const std::pair<double, Pixel>& a, const std::pair<double, Pixel>& b) {
+            if (a.first != b.first) return a.first > b.first;
+            return a.second.y != b.second.y ? a.second.y < b.second.y : a.second.x < b.second.x;
+        };
+        if (head < depths.size()) std::nth_element(depths.begin(), depths.begin() + ptrdiff_t(head), depths.end(), deeper);
         depths.resize(head);
+        std::sort(depths.begin(), depths.end(), deeper);  // a total order: the same as a stable sort by depth
         std::vector<Pixel> points;  // at least 2 px apart
         for (const auto& [d, p] : depths) {
             if (points.size() == fill_points) break;
