@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "direction/anchors.hpp"
 #include "geometry/intersections.hpp"
 #include "satinflow/check.hpp"
 #include "satinflow/digitize.hpp"
+#include "segment/regions.hpp"
 #include "test_support.hpp"
 
 using namespace satinflow;
@@ -537,5 +539,55 @@ TEST(Segmentation, RegionsKnowTheirCutsAndNeighbours) {
         const auto& o = reg.outline[0];
         for (size_t i = 0; i < o.size(); ++i) a2 += cross(o[i], o[(i + 1) % o.size()]);
         EXPECT_NEAR(std::abs(a2) / 2, double(reg.area), 1e-9);
+    }
+}
+
+TEST(RegionOutlines, EncloseExactlyTheirRegionsPixels) {
+    // Random label images (speckled, so pixels that touch only at a corner,
+    // holes and one-pixel parts are common): each region's loops, taken
+    // together by the even-odd rule, hold the centre of every pixel with its
+    // label and of no other; their signed areas (outer loops positive,
+    // holes negative) add up to its pixel count; every side is axis-parallel
+    // and every loop closes.
+    std::mt19937 rng(23);
+    for (int round = 0; round < 300; ++round) {
+        const int w = 1 + int(rng() % 23), h = 1 + int(rng() % 23), regions = 1 + int(rng() % 4);
+        const Pixel origin{int(rng() % 7) - 3, int(rng() % 7) - 3};
+        std::vector<int32_t> labels(size_t(w) * h);
+        for (auto& v : labels) v = int32_t(rng() % (regions + 1)) - 1;
+        if (round % 2)  // blobs: copy a neighbour's label most of the time
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    if (rng() % 4 && x > 0) labels[size_t(y) * w + x] = labels[size_t(y) * w + x - 1];
+                    else if (rng() % 3 && y > 0) labels[size_t(y) * w + x] = labels[size_t(y - 1) * w + x];
+                }
+        const auto outlines = region_outlines(labels, w, h, regions, origin);
+        ASSERT_EQ(int(outlines.size()), regions);
+        for (int v = 0; v < regions; ++v) {
+            int64_t count = 0;
+            for (int32_t l : labels) count += l == v;
+            double area = 0;
+            for (const auto& loop : outlines[size_t(v)]) {
+                ASSERT_GE(loop.size(), 4u);
+                for (size_t i = 0; i < loop.size(); ++i) {
+                    const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+                    EXPECT_TRUE(a.x == b.x || a.y == b.y) << "round " << round << " region " << v;
+                    area += cross(a, b) / 2;
+                }
+            }
+            EXPECT_NEAR(area, double(count), 1e-9) << "round " << round << " region " << v;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const Vec2 p{double(x + origin.x), double(y + origin.y)};
+                    bool in = false;  // even-odd: a ray to +x
+                    for (const auto& loop : outlines[size_t(v)])
+                        for (size_t i = 0; i < loop.size(); ++i) {
+                            const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+                            if (a.x == b.x && (a.y > p.y) != (b.y > p.y) && a.x > p.x) in = !in;
+                        }
+                    EXPECT_EQ(in, labels[size_t(y) * w + x] == v)
+                        << "round " << round << " region " << v << " pixel " << x << "," << y;
+                }
+        }
     }
 }
