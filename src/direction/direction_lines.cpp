@@ -240,11 +240,10 @@ std::vector<DirectionLine> place_direction_lines(const SkeletonView& view, const
     // the background and from its segment boundaries), across its skeleton,
     // turned until it crosses nothing. A region where no such line exists
     // keeps none (the thesis's error 4) rather than a crossing (error 3).
-    const int w = s.mask.width;
+    const int w = s.mask.width, h = s.mask.height;
     constexpr size_t fill_points = 8;  // deepest points tried, each 12 turns
     // A region's pixels (crop indices, raster order), from a scan of the
     // box around its outline (which encloses it) rather than of the crop.
-    const int h = s.mask.height;
     auto pixels_of = [&](const Region& reg) {
         int x0 = 0, y0 = 0, x1 = w - 1, y1 = h - 1;
         Box box;
