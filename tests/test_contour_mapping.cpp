@@ -255,20 +255,78 @@ TEST(Query, FarPointsGetTheNearestChainPixel) {
         }
 }
 
+// A random shape (background on its top and bottom rows; on all four sides
+// when `framed`, the unclamped path, else touching the left or right edge),
+// a random skeleton inside it and the shape's squared distances.
+struct DiskCase {
+    Mask shape, skel;
+    std::vector<int32_t> d2;
+};
+DiskCase random_disk_case(int w, int h, double skeleton_density, unsigned seed, bool framed) {
+    DiskCase c;
+    c.shape = random_mask(w, h, 0.85, seed);
+    c.skel = random_mask(w, h, skeleton_density, seed + 1000);
+    for (int x = 0; x < w; ++x) c.shape.at(x, 0) = c.shape.at(x, h - 1) = 0;
+    if (framed)
+        for (int y = 0; y < h; ++y) c.shape.at(0, y) = c.shape.at(w - 1, y) = 0;
+    for (size_t i = 0; i < c.skel.data.size(); ++i) c.skel.data[i] &= c.shape.data[i];
+    feature_transform(c.shape, &c.d2);
+    return c;
+}
+
+TEST(Reconstruction, AnyOrderOfTheCentresGivesTheSameError) {
+    // The centres' order (and repeats) only changes the speed: shuffled,
+    // with some pixels twice, the error is the raster-order one, which the
+    // brute force above checks.
+    std::mt19937 rng(12);
+    for (int k = 0; k < 200; ++k) {
+        const int w = 5 + int(rng() % 40), h = 5 + int(rng() % 40);
+        const auto [shape, skel, d2] = random_disk_case(w, h, 0.08, unsigned(k + 5000), k % 2);
+        std::vector<int32_t> centres;
+        for (size_t i = 0; i < skel.data.size(); ++i)
+            if (skel.data[i]) {
+                centres.push_back(int32_t(i));
+                if (rng() % 4 == 0) centres.push_back(int32_t(i));
+            }
+        std::shuffle(centres.begin(), centres.end(), rng);
+        EXPECT_EQ(reconstruction_error(shape, centres, d2), reconstruction_error(shape, skel, d2)) << "mask " << k;
+    }
+}
+
+TEST(Reconstruction, ThePipelinesChainOrderHoldsEverySkeletonPixel) {
+    // skeletonize_shape hands the centres over chain by chain, then the
+    // nodes: that is every skeleton pixel only if every pixel is on a chain
+    // (pure loops included) or in a node, and the error is then the raster
+    // order's.
+    PipelineOptions o;
+    o.threads = 1;
+    std::vector<std::string> inputs{sample_image().string()};
+    for (const char* name : {"mpeg7/octopus-1.png", "mpeg7/horse-1.png", "mpeg7/device0-1.png"})
+        if (std::filesystem::exists(shared_data() / name)) inputs.push_back((shared_data() / name).string());
+    for (const std::string& input : inputs) {
+        const SkeletonResult r = skeletonize_file(input, o);
+        ASSERT_FALSE(r.shapes.empty()) << input;
+        for (const auto& s : r.shapes) {
+            Mask skel(s.mask.width, s.mask.height), graph(s.mask.width, s.mask.height);
+            for (const Pixel& p : s.skeleton_pixels) skel.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+            for (const auto& c : s.chains)
+                for (const Pixel& p : c.pixels) graph.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+            for (const auto& n : s.nodes)
+                for (const Pixel& p : n.pixels) graph.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+            EXPECT_EQ(graph.data, skel.data) << input << " shape " << s.index;
+            std::vector<int32_t> d2;
+            feature_transform(s.mask, &d2);
+            EXPECT_EQ(s.reconstruction_error, reconstruction_error(s.mask, skel, d2)) << input << " shape " << s.index;
+        }
+    }
+}
+
 TEST(Reconstruction, EqualsBruteForce) {
     std::mt19937 rng(11);
     for (int k = 0; k < 200; ++k) {
         const int w = 5 + int(rng() % 30), h = 5 + int(rng() % 30);
-        Mask shape = random_mask(w, h, 0.85, unsigned(k));
-        Mask skel = random_mask(w, h, 0.05, unsigned(k + 1000));
-        for (int x = 0; x < w; ++x) shape.at(x, 0) = shape.at(x, h - 1) = 0;
-        // Every other mask framed by background on all four sides (the
-        // unclamped path), the others touching the left or right edge.
-        if (k % 2)
-            for (int y = 0; y < h; ++y) shape.at(0, y) = shape.at(w - 1, y) = 0;
-        for (size_t i = 0; i < skel.data.size(); ++i) skel.data[i] &= shape.data[i];
-        std::vector<int32_t> d2;
-        feature_transform(shape, &d2);
+        // Every other mask framed by background on all four sides.
+        const auto [shape, skel, d2] = random_disk_case(w, h, 0.05, unsigned(k), k % 2);
         size_t area = 0, missed = 0;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {

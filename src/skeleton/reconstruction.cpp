@@ -1,5 +1,7 @@
 // Each disk is written as one interval per row into a per-row difference
 // array, so the cost is the shape's size plus the sum of the disks' diameters.
+// Disks taken along the skeleton's chains (the pipeline's order) write to the
+// same rows one after another, which keeps those rows in cache.
 #include "skeleton/reconstruction.hpp"
 
 #include <algorithm>
@@ -15,7 +17,7 @@ namespace {
 // of background, so no disk reaches the crop's edge (a disk holds no
 // background pixel) and its intervals need no clamping.
 template <class Counter, bool Framed>
-double error_of(const Mask& shape, const Mask& skeleton, const std::vector<int32_t>& distance2) {
+double error_of(const Mask& shape, std::span<const int32_t> centres, const std::vector<int32_t>& distance2) {
     const int w = shape.width, h = shape.height;
     const size_t stride = size_t(w) + 1;
     std::vector<Counter> diff(stride * h, 0);
@@ -31,15 +33,8 @@ double error_of(const Mask& shape, const Mask& skeleton, const std::vector<int32
             r[size_t(std::min<int64_t>(w - 1, x + half)) + 1] -= 1;
         }
     };
-    // The skeleton's pixels first, so that their squared distances can be
-    // fetched some pixels ahead: the distance array is crop-sized and cold
-    // by now, and the skeleton is spread over it.
-    std::vector<int32_t> centres;
-    for (int y = 0; y < h; ++y) {
-        const uint8_t* row = skeleton.data.data() + size_t(y) * w;
-        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true))
-            centres.push_back(int32_t(size_t(y) * w + x));
-    }
+    // The squared distances are fetched some centres ahead: the distance
+    // array is crop-sized and cold by now, and the skeleton is spread over it.
     constexpr size_t kAhead = 16;
     for (size_t k = 0; k < centres.size(); ++k) {
         if (k + kAhead < centres.size()) __builtin_prefetch(distance2.data() + centres[k + kAhead]);
@@ -82,16 +77,28 @@ double error_of(const Mask& shape, const Mask& skeleton, const std::vector<int32
 
 }  // namespace
 
-double reconstruction_error(const Mask& shape, const Mask& skeleton,
+double reconstruction_error(const Mask& shape, std::span<const int32_t> centres,
                             const std::vector<int32_t>& distance2) {
-    // A pixel is in at most as many disks as there are skeleton pixels:
-    // fewer than 2^16 lets the counters be 16 bits, half the memory.
-    const bool small = skeleton.count() < std::numeric_limits<uint16_t>::max();
+    // A pixel is in at most as many disks as there are centres: fewer than
+    // 2^16 lets the counters be 16 bits, half the memory.
+    const bool small = centres.size() < std::numeric_limits<uint16_t>::max();
     if (edge_is_clear(shape))
-        return small ? error_of<uint16_t, true>(shape, skeleton, distance2)
-                     : error_of<int32_t, true>(shape, skeleton, distance2);
-    return small ? error_of<uint16_t, false>(shape, skeleton, distance2)
-                 : error_of<int32_t, false>(shape, skeleton, distance2);
+        return small ? error_of<uint16_t, true>(shape, centres, distance2)
+                     : error_of<int32_t, true>(shape, centres, distance2);
+    return small ? error_of<uint16_t, false>(shape, centres, distance2)
+                 : error_of<int32_t, false>(shape, centres, distance2);
+}
+
+double reconstruction_error(const Mask& shape, const Mask& skeleton, const std::vector<int32_t>& distance2) {
+    const int w = skeleton.width, h = skeleton.height;
+    // The skeleton's pixels in raster order.
+    std::vector<int32_t> centres;
+    for (int y = 0; y < h; ++y) {
+        const uint8_t* row = skeleton.data.data() + size_t(y) * w;
+        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true))
+            centres.push_back(int32_t(size_t(y) * w + x));
+    }
+    return reconstruction_error(shape, centres, distance2);
 }
 
 }  // namespace satinflow

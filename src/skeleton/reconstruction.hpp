@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "satinflow/image.hpp"
@@ -11,6 +12,12 @@
 namespace satinflow {
 
 double reconstruction_error(const Mask& shape, const Mask& skeleton,
+                            const std::vector<int32_t>& distance2);
+
+// The same for the skeleton pixels `centres` (crop indices; repeats allowed),
+// in any order; an order where consecutive pixels are neighbours (along the
+// skeleton's chains) is the fast one.
+double reconstruction_error(const Mask& shape, std::span<const int32_t> centres,
                             const std::vector<int32_t>& distance2);
 
 }  // namespace satinflow

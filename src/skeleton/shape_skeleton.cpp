@@ -151,6 +151,19 @@ void store_skeleton(ShapeSkeleton& s, const Mask& skel, SkeletonGraph g) {
         else ++s.branch_points;
     }
 }
+// The skeleton's pixels as crop indices, chain by chain along each chain,
+// then the nodes' pixels: every pixel at least once, and consecutive ones
+// mostly neighbours (the order the reconstruction error is fast in).
+std::vector<int32_t> chain_order(const ShapeSkeleton& s) {
+    const int w = s.mask.width;
+    std::vector<int32_t> out;
+    auto add = [&](Pixel p) { out.push_back((p.y - s.origin.y) * w + (p.x - s.origin.x)); };
+    for (const auto& c : s.chains)
+        for (const Pixel& p : c.pixels) add(p);
+    for (const auto& n : s.nodes)
+        for (const Pixel& p : n.pixels) add(p);
+    return out;
+}
 }  // namespace
 
 ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOptions& o, int index) {
@@ -196,7 +209,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     }
     count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();
-    s.reconstruction_error = reconstruction_error(crop, skel, d2);
+    s.reconstruction_error = reconstruction_error(crop, chain_order(s), d2);
     skel = Mask();
     s.times.pruning_ms = clock.lap();
 
