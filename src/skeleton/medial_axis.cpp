@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "raster/row_divider.hpp"
 #include "raster/runs.hpp"
 
@@ -35,9 +39,23 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
     const uint8_t* s = shape.data.data();
     std::vector<int32_t> curve_here(w), curve_below(w);
     std::vector<uint8_t> pass(w);
+    // (Eight gathered at a time where the processor can: the loads then
+    // overlap instead of waiting one after another on the branch.)
+    const int32_t* curve = curve_of.data();
     auto curves_of_row = [&](int r, std::vector<int32_t>& cf) {
         const int32_t* f = ft + size_t(r) * w;
-        for (int x = 0; x < w; ++x) cf[x] = f[x] >= 0 ? curve_of[size_t(f[x])] : -1;
+        int32_t* out_row = cf.data();
+        int x = 0;
+#if defined(__AVX2__)
+        const __m256i none = _mm256_set1_epi32(-1);
+        for (; x + 8 <= w; x += 8) {
+            const __m256i fv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(f + x));
+            const __m256i has = _mm256_cmpgt_epi32(fv, none);  // f >= 0: load its curve
+            const __m256i c = _mm256_mask_i32gather_epi32(none, curve, fv, has, 4);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_row + x), c);
+        }
+#endif
+        for (; x < w; ++x) out_row[x] = f[x] >= 0 ? curve[f[x]] : -1;
     };
     // Whether a pair passes the cheap tests (1) or not (0): a shape pixel in
     // it, and two feature points, different, on different curves.
