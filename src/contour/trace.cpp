@@ -18,40 +18,33 @@ constexpr int kDx[4] = {1, 0, -1, 0};
 constexpr int kDy[4] = {0, 1, 0, -1};
 
 // The pixel to the left / right of the edge that leaves corner (cx, cy) in
-// direction d. Corner (cx, cy) is the top-left corner of pixel (cx, cy).
-inline Pixel left_pixel(int cx, int cy, int d) {
-    switch (d) {
-        case 0: return {cx, cy - 1};
-        case 1: return {cx, cy};
-        case 2: return {cx - 1, cy};
-        default: return {cx - 1, cy - 1};
-    }
-}
-inline Pixel right_pixel(int cx, int cy, int d) {
-    switch (d) {
-        case 0: return {cx, cy};
-        case 1: return {cx - 1, cy};
-        case 2: return {cx - 1, cy - 1};
-        default: return {cx, cy - 1};
-    }
-}
+// direction d is (cx + kLeftX[d], cy + kLeftY[d]) / (cx + kRightX[d], ...).
+// Corner (cx, cy) is the top-left corner of pixel (cx, cy).
+constexpr int kLeftX[4] = {0, 0, -1, -1}, kLeftY[4] = {-1, 0, 0, -1};
+constexpr int kRightX[4] = {0, -1, -1, 0}, kRightY[4] = {0, 0, -1, -1};
 
 // Walks one contour from the east-going edge above pixel (sx, sy); marks the
-// pixels whose top edge it walked east along.
+// pixels whose top edge it walked east along. `Framed`: no shape pixel on the
+// mask's edge, so every pixel next to a corner of the walk is inside it.
+template <bool Framed>
 std::vector<Pixel> follow(const Mask& m, int sx, int sy, int sd, std::vector<uint8_t>& top_done) {
     std::vector<Pixel> out;
     auto push = [&](Pixel p) {
         if (out.empty() || !(out.back() == p)) out.push_back(p);
     };
+    auto shape = [&](int x, int y) {
+        if constexpr (Framed) return m.data[size_t(y) * m.width + x] != 0;
+        else return m.get(x, y) != 0;
+    };
     int cx = sx, cy = sy, d = sd;
     do {
         if (d == 0) top_done[size_t(cy) * m.width + cx] = 1;
-        push(left_pixel(cx, cy, d));
-        int nx = cx + kDx[d], ny = cy + kDy[d];
-        Pixel al = left_pixel(nx, ny, d), ar = right_pixel(nx, ny, d);
-        if (m.get(al.x, al.y)) {
+        push({cx + kLeftX[d], cy + kLeftY[d]});
+        const int nx = cx + kDx[d], ny = cy + kDy[d];
+        const Pixel al{nx + kLeftX[d], ny + kLeftY[d]};
+        if (shape(al.x, al.y)) {
             d = (d + 3) & 3;  // turn left: the shape continues (8-connected)
-        } else if (m.get(ar.x, ar.y)) {
+        } else if (shape(nx + kRightX[d], ny + kRightY[d])) {
             // straight on
         } else {
             push(al);  // outer corner: the diagonal background pixel
@@ -73,6 +66,7 @@ std::vector<TracedContour> trace_contours(const Mask& m) {
     // contour, since the crop has background all around.
     std::vector<uint8_t> top_done(m.data.size(), 0);
     std::vector<TracedContour> out;
+    const bool framed = edge_is_clear(m);
     for (int y = 1; y < m.height; ++y) {
         const uint8_t* row = m.data.data() + size_t(y) * m.width;
         const uint8_t* above = row - m.width;
@@ -84,7 +78,7 @@ std::vector<TracedContour> trace_contours(const Mask& m) {
                 if (top_done[size_t(y) * m.width + x]) continue;
                 TracedContour c;
                 c.hole = !out.empty();
-                c.pixels = follow(m, x, y, 0, top_done);
+                c.pixels = framed ? follow<true>(m, x, y, 0, top_done) : follow<false>(m, x, y, 0, top_done);
                 out.push_back(std::move(c));
             }
         }

@@ -439,10 +439,14 @@ struct NewtonStates4 {
 
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
                              std::span<double> t) {
-    // Points with a single minimum go through Newton's method four at a time
-    // (four independent iterations side by side); the others are solved in
-    // full.
+    // Points with f(0) < 0 < f(1) go through Newton's method four at a time
+    // (four independent iterations side by side); where the coefficients'
+    // signs do not show a single minimum, the root found must then pass
+    // only_root_at, as in nearest_parameter_certified. The others are solved
+    // in full.
     size_t pending[4];
+    std::array<double, 6> pending_coef[4];
+    bool certify[4];
     int count = 0;
     auto run = [&]() {
         NewtonStates4 s;
@@ -457,15 +461,20 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
             newton_terms4(c, qx, qy, s.t, f, df);
             s.step(f, df);
         }
-        for (int k = 0; k < count; ++k) t[pending[k]] = s.t[k];
+        for (int k = 0; k < count; ++k) {
+            const size_t i = pending[k];
+            t[i] = !certify[k] || only_root_at(pending_coef[k], s.t[k]) ? s.t[k] : nearest_point(c, q[i]).t;
+        }
         count = 0;
     };
     for (size_t i = 0; i < q.size(); ++i) {
         const std::array<double, 6> coef = nearest_condition(c, q[i]);
-        if (!single_minimum(coef)) {
+        if (!(coef[0] < 0 && coef[5] > 0)) {
             t[i] = nearest_parameter_certified(c, q[i], coef, t0[i]);
             continue;
         }
+        certify[count] = !single_minimum(coef);
+        pending_coef[count] = coef;
         pending[count++] = i;
         if (count == 4) run();
     }

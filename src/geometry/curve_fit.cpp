@@ -161,9 +161,13 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
         t2 = f.t;
         newton_steps(f.bezier, pts, sc.on, t2);
-        // Kept nondecreasing, the running maximum in a register.
-        double running = t2[0];
-        for (size_t i = 1; i + 1 < n; ++i) {
+        // Kept nondecreasing, the running maximum in a register, from the
+        // first parameter below its predecessor on (before it nothing
+        // changes; usually there is none).
+        size_t first_drop = 1;
+        while (first_drop + 1 < n && !(t2[first_drop] < t2[first_drop - 1])) ++first_drop;
+        double running = t2[first_drop - 1];
+        for (size_t i = first_drop; i + 1 < n; ++i) {
             running = std::max(t2[i], running);
             t2[i] = running;
         }

@@ -104,13 +104,20 @@ void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int3
                     std::vector<std::pair<int32_t, double>>& q_entries) {
     const int w = s.mask.width;
     const ContourFitOptions fit_options{o.T, o.linear};
-    for (auto& traced : trace_contours(s.mask)) {
+    std::vector<TracedContour> traced_contours = trace_contours(s.mask);
+    size_t traced_pixels = 0;
+    for (const auto& traced : traced_contours) traced_pixels += traced.pixels.size();
+    q_entries.reserve(traced_pixels);
+    s.contours.reserve(traced_contours.size());
+    for (auto& traced : traced_contours) {
         std::vector<Vec2> loop(traced.pixels.size());
         for (size_t i = 0; i < loop.size(); ++i) loop[i] = shift(traced.pixels[i], s.origin).vec();
         ContourFit fit = fit_closed_contour(loop, fit_options);
         Contour c;
         c.hole = traced.hole;
         const int base = int(s.boundary_curves.size());
+        c.curves.reserve(fit.pieces.size());
+        c.pixels.reserve(traced.pixels.size());
         for (auto& piece : fit.pieces) {
             BoundaryCurve bc;
             bc.id = int(s.boundary_curves.size());
