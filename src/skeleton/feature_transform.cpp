@@ -37,18 +37,23 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
     // its background run that faces the shape, so the envelope is built over
     // the row's shape columns and those run ends only, found run by run.
     std::vector<int64_t> g2(w);
-    std::vector<int> s(w), t(w), cols;
+    std::vector<int> s(w), t(w);
+    // The envelope's candidate columns, at most one a column plus a run
+    // end on each side: a buffer written past its count, so that a column
+    // is kept or not without a branch.
+    std::vector<int> cols_buffer(size_t(w) + 2);
+    int* const cols = cols_buffer.data();
+    size_t n_cols = 0;
     std::vector<int64_t> ft(w);  // f_{s[q]}(t[q]): the envelope's value where segment q starts
     std::vector<int32_t> r(w);
     std::vector<std::pair<int, int>> runs;  // the row's shape runs, inclusive
-    cols.reserve(w);
     for (int y = h - 1; y >= 0; --y) {
         const uint8_t* m = mask.data.data() + size_t(y) * w;
         int32_t* row = out.data() + size_t(y) * w;
         int32_t* d2 = distance2 ? distance2->data() + size_t(y) * w : nullptr;
         const int32_t base = y * w;
         runs.clear();
-        cols.clear();
+        n_cols = 0;
         for (int x = 0; x < w;) {
             // A run of background: its pixels are their own features (their
             // squared distances are already 0) and the nearest background
@@ -73,9 +78,9 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
             // The background pixel before the run (unless it already closed
             // the previous run), the run's columns with a background pixel,
             // the background pixel after it.
-            if (x0 > 0 && (cols.empty() || cols.back() != x0 - 1)) {
+            if (x0 > 0 && (n_cols == 0 || cols[n_cols - 1] != x0 - 1)) {
                 g2[x0 - 1] = 0;
-                cols.push_back(x0 - 1);
+                cols[n_cols++] = x0 - 1;
             }
             // A column is a feature somewhere only where its parabola is
             // lowest (the lower envelope's winner at any x is the leftmost of
@@ -86,23 +91,30 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
             // (reached at the run's middle). With one end only, the maximum
             // is at the far end of the run (the image border); with none,
             // every column stays. Beyond the run the end in between wins.
+            // (The bound's form is the run's, so the loop is one of four,
+            // each without a branch: every column is written, and the count
+            // moves on past the kept ones, those with a background pixel
+            // within the bound.)
             const int64_t L = x0 - 1, R = x;
-            for (int u = x0; u < x; ++u) {
-                if (r[u] < 0) continue;
-                const int64_t d = y - r[u];
-                const int64_t bound = x0 > 0 ? (x < w ? (u - L) * (R - u) : (u - L) * (2 * int64_t(w) - 2 - L - u))
-                                             : (x < w ? (R - u) * (R + u) : INT64_MAX);
-                if (d * d > bound) continue;
-                g2[u] = d * d;
-                cols.push_back(u);
-            }
+            auto keep_columns = [&](auto bound) {
+                for (int u = x0; u < x; ++u) {
+                    const int64_t d = y - r[u];
+                    g2[u] = d * d;
+                    cols[n_cols] = u;
+                    n_cols += size_t((r[u] >= 0) & (d * d <= bound(int64_t(u))));
+                }
+            };
+            if (x0 > 0 && x < w) keep_columns([&](int64_t u) { return (u - L) * (R - u); });
+            else if (x0 > 0) keep_columns([&](int64_t u) { return (u - L) * (2 * int64_t(w) - 2 - L - u); });
+            else if (x < w) keep_columns([&](int64_t u) { return (R - u) * (R + u); });
+            else keep_columns([](int64_t) { return INT64_MAX; });
             if (x < w) {
                 g2[x] = 0;
-                cols.push_back(x);
+                cols[n_cols++] = x;
             }
         }
         if (runs.empty()) continue;  // no shape pixel in the row
-        if (cols.empty()) {
+        if (n_cols == 0) {
             // No background anywhere: nothing to find.
             for (int x = 0; x < w; ++x)
                 if (m[x]) row[x] = r[x];
@@ -129,7 +141,7 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
         int q = 0;
         int top_s = cols[0];
         int64_t top_t = 0, top_ft = f(0, cols[0]);
-        for (size_t k = 1; k < cols.size(); ++k) {
+        for (size_t k = 1; k < n_cols; ++k) {
             const int u = cols[k];
             const int64_t gu = g2[u];
             bool emptied = false;
