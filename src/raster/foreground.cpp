@@ -280,11 +280,30 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         else extremes(std::integral_constant<size_t, 2>());  // grey and alpha
         const int64_t a = int64_t(lo) - border[0], b = int64_t(hi) - border[0];
         max_distance2 = uint64_t(std::max(a * a, b * b));
-    } else {
-        // Drawings and paletted images come in runs of one colour: a run's
-        // pixels after its first add nothing.
-        for (size_t i = 0; i < n; i = run_end(samples, i, n, channels))
-            max_distance2 = std::max(max_distance2, distance2(i));
+    }
+    // Colour: drawings and paletted images come in runs of one colour, whose
+    // pixels after the first add nothing and are what the first is. The runs
+    // are kept for the fill while there are few (a photograph's are not).
+    struct ColourRun {
+        size_t end;
+        uint64_t distance2;
+    };
+    std::vector<ColourRun> colour_runs;
+    const size_t max_kept_runs = n / 16;
+    bool runs_kept = true;
+    if (colour != 1) {
+        for (size_t i = 0; i < n;) {
+            const size_t end = run_end(samples, i, n, channels);
+            const uint64_t d2 = distance2(i);
+            max_distance2 = std::max(max_distance2, d2);
+            if (runs_kept && colour_runs.size() < max_kept_runs) {
+                colour_runs.push_back({end, d2});
+            } else if (runs_kept) {
+                runs_kept = false;
+                std::vector<ColourRun>().swap(colour_runs);
+            }
+            i = end;
+        }
     }
     const double inv_max = max_distance2 > 0 ? 1.0 / std::sqrt(double(max_distance2)) : 0.0;
     const auto weight = [&](uint64_t d2) { return float(std::min(1.0, std::sqrt(double(d2)) * inv_max)); };
@@ -313,7 +332,14 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         }
         return out;
     }
-    // Colour: a run of one colour is what its first pixel is.
+    if (runs_kept) {
+        size_t i = 0;
+        for (const ColourRun& run : colour_runs) {
+            std::memset(mask + i, (run.distance2 >= cut) != invert, run.end - i);
+            i = run.end;
+        }
+        return out;
+    }
     for (size_t i = 0; i < n;) {
         const size_t end = run_end(samples, i, n, channels);
         std::memset(mask + i, (distance2(i) >= cut) != invert, end - i);
