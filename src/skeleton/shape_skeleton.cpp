@@ -78,16 +78,20 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
     s.components = roots + loops;
 
     int64_t euler = 0;
+    // (Without a skeleton pixel on the crop's edge, every pixel looked at
+    // is inside it.)
+    const bool framed = edge_is_clear(skel);
+    const int w = skel.width;
+    auto get = [&](int x, int y) -> int { return framed ? skel.data[size_t(y) * w + x] : skel.get(x, y); };
     for (const Pixel& g : s.skeleton_pixels) {
         const int x = g.x - s.origin.x, y = g.y - s.origin.y;
         euler += 1;
         // Pairs counted from their upper or left pixel: E, SW, S, SE.
-        euler -= skel.get(x + 1, y) + skel.get(x - 1, y + 1) + skel.get(x, y + 1) + skel.get(x + 1, y + 1);
+        euler -= get(x + 1, y) + get(x - 1, y + 1) + get(x, y + 1) + get(x + 1, y + 1);
         // 2 x 2 windows counted from their first set pixel in raster order.
         for (int wy = y - 1; wy <= y; ++wy)
             for (int wx = x - 1; wx <= x; ++wx) {
-                const int a = skel.get(wx, wy), b = skel.get(wx + 1, wy), c = skel.get(wx, wy + 1),
-                          d = skel.get(wx + 1, wy + 1);
+                const int a = get(wx, wy), b = get(wx + 1, wy), c = get(wx, wy + 1), d = get(wx + 1, wy + 1);
                 const Pixel first = a ? Pixel{wx, wy} : b ? Pixel{wx + 1, wy} : c ? Pixel{wx, wy + 1} : Pixel{wx + 1, wy + 1};
                 if (!(first == Pixel{x, y})) continue;
                 const int n = a + b + c + d;
