@@ -24,6 +24,7 @@
 #include "raster/image_io.hpp"
 #include "raster/resample.hpp"
 #include "raster/row_divider.hpp"
+#include "raster/runs.hpp"
 #include "satinflow/error.hpp"
 
 namespace fs = std::filesystem;
@@ -1475,5 +1476,26 @@ TEST(RowDivider, SplitsLikeDivisionAndRemainder) {
             ASSERT_EQ(x, i % w) << "index " << i << " width " << w;
             ASSERT_EQ(y, i / w) << "index " << i << " width " << w;
         }
+    }
+}
+
+TEST(Runs, NextPixelAgreesWithAPlainScan) {
+    // Rows of every length up to 200 (so that the 32- and 8-pixel steps end
+    // everywhere), sparse and dense, with values other than 1 among the set
+    // pixels: from every start, the first set (or unset) pixel is what a
+    // pixel-by-pixel scan finds.
+    std::mt19937 rng(404);
+    for (int trial = 0; trial < 600; ++trial) {
+        const int w = int(rng() % 201);
+        const int density = std::array{0, 2, 50, 98, 100}[rng() % 5];
+        std::vector<uint8_t> row(size_t(w) + 1, 0);
+        for (int x = 0; x < w; ++x)
+            row[size_t(x)] = int(rng() % 100) < density ? uint8_t(1 + rng() % 255) : 0;
+        for (const bool set : {false, true})
+            for (int x = 0; x <= w; ++x) {
+                int truth = x;
+                while (truth < w && (row[size_t(truth)] != 0) != set) ++truth;
+                ASSERT_EQ(next_pixel(row.data(), x, w, set), truth) << "w " << w << " from " << x << " set " << set;
+            }
     }
 }

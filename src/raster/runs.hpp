@@ -8,6 +8,10 @@
 #include <cstring>
 #include <vector>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "satinflow/image.hpp"
 
 namespace satinflow {
@@ -26,8 +30,18 @@ inline uint64_t stops(uint64_t v, bool set) {
 }  // namespace detail
 
 // The first x' >= x with (row[x'] != 0) == set, or w when there is none.
-// Eight pixels are tested at a time, so long runs cost little.
+// Thirty-two (where the processor has AVX2) or eight pixels are tested at a
+// time, so long runs cost little.
 inline int next_pixel(const uint8_t* row, int x, int w, bool set) {
+#if defined(__AVX2__)
+    const __m256i zero = _mm256_setzero_si256();
+    while (x + 32 <= w) {
+        const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + x));
+        const uint32_t zeros = uint32_t(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, zero)));
+        if (const uint32_t hit = set ? ~zeros : zeros) return x + std::countr_zero(hit);
+        x += 32;
+    }
+#endif
     if constexpr (std::endian::native == std::endian::little) {
         while (x + 8 <= w) {
             uint64_t v;
