@@ -10,6 +10,7 @@
 #include "raster/foreground.hpp"
 #include "raster/image_io.hpp"
 #include "raster/resample.hpp"
+#include "raster/runs.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
 #include "util/parallel.hpp"
@@ -19,6 +20,13 @@ namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Whether any pixel is set: the search ends at the first one.
+bool any_set(const Mask& m) {
+    for (int y = 0; y < m.height; ++y)
+        if (next_pixel(m.data.data() + size_t(y) * m.width, 0, m.width, true) < m.width) return true;
+    return false;
 }
 
 }  // namespace
@@ -51,7 +59,7 @@ SkeletonResult skeletonize_image(const Image& image, const PipelineOptions& o) {
     r.working_width = mask.width;
     r.working_height = mask.height;
     r.mask_ms = ms_since(t);
-    if (mask.count() == 0)
+    if (!any_set(mask))
         throw InputError("no shape found: every pixel is background (try --invert or --threshold)");
 
     t = std::chrono::steady_clock::now();
