@@ -267,6 +267,15 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         return uint64_t(d0 * d0) + uint64_t(d1 * d1) + uint64_t(d2 * d2);
     };
     uint64_t max_distance2 = 0;
+    // A colour image's runs of one colour (see below), and whether they
+    // were all kept.
+    struct ColourRun {
+        size_t end;
+        uint64_t distance2;
+    };
+    std::vector<ColourRun> colour_runs;
+    const size_t max_kept_runs = n / 16;
+    bool runs_kept = true;
     if (colour == 1) {
         // Grey: the farthest sample is the smallest or the largest.
         uint16_t lo = 65535, hi = 0;
@@ -280,18 +289,11 @@ Mask foreground_mask(const Image& image, const ForegroundOptions& options) {
         else extremes(std::integral_constant<size_t, 2>());  // grey and alpha
         const int64_t a = int64_t(lo) - border[0], b = int64_t(hi) - border[0];
         max_distance2 = uint64_t(std::max(a * a, b * b));
-    }
-    // Colour: drawings and paletted images come in runs of one colour, whose
-    // pixels after the first add nothing and are what the first is. The runs
-    // are kept for the fill while there are few (a photograph's are not).
-    struct ColourRun {
-        size_t end;
-        uint64_t distance2;
-    };
-    std::vector<ColourRun> colour_runs;
-    const size_t max_kept_runs = n / 16;
-    bool runs_kept = true;
-    if (colour != 1) {
+    } else {
+        // Colour: drawings and paletted images come in runs of one colour,
+        // whose pixels after the first add nothing and are what the first
+        // is. The runs are kept for the fill while there are few (a
+        // photograph's are not).
         for (size_t i = 0; i < n;) {
             const size_t end = run_end(samples, i, n, channels);
             const uint64_t d2 = distance2(i);

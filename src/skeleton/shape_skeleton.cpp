@@ -162,6 +162,7 @@ void store_skeleton(ShapeSkeleton& s, const Mask& skel, SkeletonGraph g) {
         else ++s.branch_points;
     }
 }
+
 // The skeleton's pixels as crop indices, chain by chain along each chain,
 // then the nodes' pixels: every pixel at least once, and consecutive ones
 // mostly neighbours (the order the reconstruction error is fast in).
