@@ -39,6 +39,18 @@ if(SATINFLOW_ARCH STREQUAL "auto")
 elseif(NOT SATINFLOW_ARCH STREQUAL "default")
   set(SATINFLOW_MARCH ${SATINFLOW_ARCH})
 endif()
+# The lane-by-lane kernels of curve fitting and nearest points (the contour
+# fit and the skeleton's vectorization) gain from AVX-512's eight doubles a
+# register and its 32 registers: with auto, they alone are built for
+# x86-64-v4 when the machine that builds has it (the rest gains nothing).
+set(SATINFLOW_KERNEL_MARCH "")
+if(SATINFLOW_ARCH STREQUAL "auto" AND SATINFLOW_MARCH STREQUAL "x86-64-v3")
+  try_run(SATINFLOW_V4_RUN SATINFLOW_V4_COMPILE ${CMAKE_BINARY_DIR}/cpu_check_v4
+          ${CMAKE_SOURCE_DIR}/cmake/cpu_has_x86_64_v4.cpp)
+  if(SATINFLOW_V4_COMPILE AND SATINFLOW_V4_RUN EQUAL 0)
+    set(SATINFLOW_KERNEL_MARCH x86-64-v4)
+  endif()
+endif()
 if(SATINFLOW_MARCH)
   add_compile_options(-march=${SATINFLOW_MARCH})
   message(STATUS "satinflow: -march=${SATINFLOW_MARCH}")
@@ -78,6 +90,13 @@ target_include_directories(satinflow
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT PkgConfig::RSVG)
 target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
+if(SATINFLOW_KERNEL_MARCH)
+  set_source_files_properties(
+    ${CMAKE_SOURCE_DIR}/src/geometry/bezier_fit.cpp ${CMAKE_SOURCE_DIR}/src/geometry/bezier_nearest.cpp
+    ${CMAKE_SOURCE_DIR}/src/geometry/curve_fit.cpp ${CMAKE_SOURCE_DIR}/src/contour/fit.cpp
+    PROPERTIES COMPILE_OPTIONS -march=${SATINFLOW_KERNEL_MARCH})
+  message(STATUS "satinflow: curve-fit kernels with -march=${SATINFLOW_KERNEL_MARCH}")
+endif()
 
 # The server of `satinflow serve`, with server/assets compiled in.
 file(GLOB SATINFLOW_SERVER_ASSETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/assets/*)

@@ -381,55 +381,71 @@ NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
 
 namespace {
 
-// newton_terms for four points, lane by lane: every lane does the same
-// operations in the same order as newton_terms (Bezier::eval, derivative and
-// second_derivative written out), so its results are the same bits.
-void newton_terms4(const Bezier& c, Quad qx, Quad qy, Quad t, Quad& f, Quad& df) {
-    const Quad u = 1.0 - t;
-    const Quad b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
-    const Quad ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
-    const Quad ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
-    const Derivatives4 d = derivatives4(c, t);
-    const Quad dx = ex - qx, dy = ey - qy;
+// newton_terms for several points (a Quad or an Oct of them), lane by lane:
+// every lane does the same operations in the same order as newton_terms
+// (Bezier::eval, derivative and second_derivative written out), so its
+// results are the same bits.
+template <class V>
+void newton_terms_of(const Bezier& c, V qx, V qy, V t, V& f, V& df) {
+    const V u = 1.0 - t;
+    const V b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
+    const V ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
+    const V ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
+    const DerivativesOf<V> d = derivatives_of(c, t);
+    const V dx = ex - qx, dy = ey - qy;
     f = dx * d.d1x + dy * d.d1y;
     df = (d.d1x * d.d1x + d.d1y * d.d1y) + (dx * d.d2x + dy * d.d2y);
 }
 
-// Four NewtonStates side by side: step() does, in every lane not done, what
-// NewtonState::step does (the same comparisons and arithmetic, as selects).
-struct NewtonStates4 {
-    Quad lo = {0, 0, 0, 0}, hi = {1, 1, 1, 1}, t = {0, 0, 0, 0};
-    QuadMask done = {-1, -1, -1, -1};  // all ones: done (or an unused lane)
+// NewtonStates side by side, L lanes of V (mask type M): step() does, in
+// every lane not done, what NewtonState::step does (the same comparisons and
+// arithmetic, as selects).
+template <class V, class M, int L>
+struct NewtonStatesOf {
+    V lo, hi, t;
+    M done;  // all ones: done (or an unused lane)
 
+    NewtonStatesOf() {
+        for (int k = 0; k < L; ++k) {
+            lo[k] = 0.0;
+            hi[k] = 1.0;
+            t[k] = 0.0;
+            done[k] = -1;
+        }
+    }
     void start(int lane, double t0) {
         t[lane] = std::clamp(t0, 0.0, 1.0);
         lo[lane] = 0.0;
         hi[lane] = 1.0;
         done[lane] = 0;
     }
-    bool all_done() const { return (done[0] & done[1] & done[2] & done[3]) != 0; }
-    void step(Quad f, Quad df) {
-        const Quad zero = {0, 0, 0, 0}, tiny = {1e-13, 1e-13, 1e-13, 1e-13};
-        const QuadMask active = ~done;
-        const QuadMask neg = f < zero, pos = f > zero;
+    bool all_done() const {
+        long long all = -1;
+        for (int k = 0; k < L; ++k) all &= done[k];
+        return all != 0;
+    }
+    void step(V f, V df) {
+        const V zero{}, tiny = zero + 1e-13;
+        const M active = ~done;
+        const M neg = f < zero, pos = f > zero;
         lo = (active & neg) ? t : lo;
         hi = (active & ~neg & pos) ? t : hi;
         // f == 0 (or not a number): done where it stands.
-        const QuadMask stop = active & ~neg & ~pos;
-        const QuadMask going = active & ~stop;
-        const QuadMask df_pos = df > zero;
-        const Quad mid = 0.5 * (lo + hi);
-        const Quad next = df_pos ? t - f / df : mid;
-        const Quad step_size = next - t;
-        const QuadMask small = (step_size < tiny) & (step_size > -tiny);  // |next - t| < 1e-13
+        const M stop = active & ~neg & ~pos;
+        const M going = active & ~stop;
+        const M df_pos = df > zero;
+        const V mid = 0.5 * (lo + hi);
+        const V next = df_pos ? t - f / df : mid;
+        const V step_size = next - t;
+        const M small = (step_size < tiny) & (step_size > -tiny);  // |next - t| < 1e-13
         // Converged: a step this small may round onto the bracket's end.
-        const QuadMask converged = going & df_pos & small;
+        const M converged = going & df_pos & small;
         t = (converged & (next >= lo) & (next <= hi)) ? next : t;
         // Otherwise the step, or a bisection where it leaves the bracket.
-        const QuadMask rest = going & ~converged;
-        const Quad inside = ((next > lo) & (next < hi)) ? next : mid;
-        const Quad moved = inside - t;
-        const QuadMask settled = ((moved < tiny) & (moved > -tiny)) | (hi - lo < tiny);
+        const M rest = going & ~converged;
+        const V inside = ((next > lo) & (next < hi)) ? next : mid;
+        const V moved = inside - t;
+        const M settled = ((moved < tiny) & (moved > -tiny)) | (hi - lo < tiny);
         t = rest ? inside : t;
         done |= stop | converged | (rest & settled);
     }
@@ -439,26 +455,37 @@ struct NewtonStates4 {
 
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
                              std::span<double> t) {
-    // Points with f(0) < 0 < f(1) go through Newton's method four at a time
-    // (four independent iterations side by side); where the coefficients'
+    // Points with f(0) < 0 < f(1) go through Newton's method several at a
+    // time (independent iterations side by side, one a lane); where the coefficients'
     // signs do not show a single minimum, the root found must then pass
     // only_root_at, as in nearest_parameter_certified. The others are solved
     // in full.
-    size_t pending[4];
-    std::array<double, 6> pending_coef[4];
-    bool certify[4];
+#if defined(__AVX512F__)
+    // (Eight lanes only where they are one register: as two AVX halves the
+    // state no longer fits the registers.)
+    using Lanes = Oct;
+    using LaneMask = OctMask;
+    constexpr int kLanes = 8;
+#else
+    using Lanes = Quad;
+    using LaneMask = QuadMask;
+    constexpr int kLanes = 4;
+#endif
+    size_t pending[kLanes];
+    std::array<double, 6> pending_coef[kLanes];
+    bool certify[kLanes];
     int count = 0;
     auto run = [&]() {
-        NewtonStates4 s;
-        Quad qx = {0, 0, 0, 0}, qy = {0, 0, 0, 0};
+        NewtonStatesOf<Lanes, LaneMask, kLanes> s;
+        Lanes qx = s.t, qy = s.t;
         for (int k = 0; k < count; ++k) {
             s.start(k, t0[pending[k]]);
             qx[k] = q[pending[k]].x;
             qy[k] = q[pending[k]].y;
         }
         for (int iter = 0; iter < kNewtonIterations && !s.all_done(); ++iter) {
-            Quad f, df;
-            newton_terms4(c, qx, qy, s.t, f, df);
+            Lanes f, df;
+            newton_terms_of(c, qx, qy, s.t, f, df);
             s.step(f, df);
         }
         for (int k = 0; k < count; ++k) {
@@ -476,7 +503,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         certify[count] = !single_minimum(coef);
         pending_coef[count] = coef;
         pending[count++] = i;
-        if (count == 4) run();
+        if (count == kLanes) run();
     }
     if (count > 0) run();
 }

@@ -19,20 +19,29 @@ typedef long long QuadMask __attribute__((vector_size(32)));
 inline Quad xs4(const Vec2* p) { return Quad{p[0].x, p[1].x, p[2].x, p[3].x}; }
 inline Quad ys4(const Vec2* p) { return Quad{p[0].y, p[1].y, p[2].y, p[3].y}; }
 
-// C'(t) and C''(t) at four parameters, lane by lane what Bezier::derivative
-// and Bezier::second_derivative compute (the same operations in the same
-// order).
-struct Derivatives4 {
-    Quad d1x, d1y, d2x, d2y;
+// Eight doubles (one AVX-512 register, or two AVX ones side by side: the
+// two halves are independent, which hides latency), and their lane masks.
+typedef double Oct __attribute__((vector_size(64)));
+typedef long long OctMask __attribute__((vector_size(64)));
+
+// C'(t) and C''(t) at several parameters (a Quad or an Oct of them), lane by
+// lane what Bezier::derivative and Bezier::second_derivative compute (the
+// same operations in the same order).
+template <class V>
+struct DerivativesOf {
+    V d1x, d1y, d2x, d2y;
 };
-inline Derivatives4 derivatives4(const Bezier& c, Quad t) {
+template <class V>
+inline DerivativesOf<V> derivatives_of(const Bezier& c, V t) {
     const Vec2 a0 = c.p[1] - c.p[0], a1 = c.p[2] - c.p[1], a2 = c.p[3] - c.p[2];
     const Vec2 s0 = c.p[2] - c.p[1] * 2.0 + c.p[0], s1 = c.p[3] - c.p[2] * 2.0 + c.p[1];
-    const Quad u = 1.0 - t;
-    const Quad w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
-    const Quad v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
+    const V u = 1.0 - t;
+    const V w0 = 3.0 * u * u, w1 = 6.0 * u * t, w2 = 3.0 * t * t;
+    const V v0 = 6.0 * (1.0 - t), v1 = 6.0 * t;
     return {a0.x * w0 + a1.x * w1 + a2.x * w2, a0.y * w0 + a1.y * w1 + a2.y * w2, s0.x * v0 + s1.x * v1,
             s0.y * v0 + s1.y * v1};
 }
+using Derivatives4 = DerivativesOf<Quad>;
+inline Derivatives4 derivatives4(const Bezier& c, Quad t) { return derivatives_of(c, t); }
 
 }  // namespace satinflow
