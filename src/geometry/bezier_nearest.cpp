@@ -456,10 +456,10 @@ struct NewtonStatesOf {
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
                              std::span<double> t) {
     // Points with f(0) < 0 < f(1) go through Newton's method several at a
-    // time (independent iterations side by side, one a lane); where the coefficients'
-    // signs do not show a single minimum, the root found must then pass
-    // only_root_at, as in nearest_parameter_certified. The others are solved
-    // in full.
+    // time (independent iterations side by side, one a lane); where the
+    // coefficients' signs do not show a single minimum, the root found must
+    // then pass only_root_at, as in nearest_parameter_certified. The others
+    // are solved in full.
 #if defined(__AVX512F__)
     // (Eight lanes only where they are one register: as two AVX halves the
     // state no longer fits the registers.)
