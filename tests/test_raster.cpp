@@ -1499,3 +1499,23 @@ TEST(Runs, NextPixelAgreesWithAPlainScan) {
             }
     }
 }
+
+TEST(Runs, EachSetPixelIsVisitedOnceInOrder) {
+    // Rows of every length up to 200 (the 32-pixel steps end everywhere),
+    // from empty to full, with values other than 1 among the set pixels:
+    // for_each_set_pixel visits exactly the nonzero columns, in increasing
+    // order, as a pixel-by-pixel scan lists them.
+    std::mt19937 rng(405);
+    for (int trial = 0; trial < 600; ++trial) {
+        const int w = int(rng() % 201);
+        const int density = std::array{0, 2, 50, 98, 100}[rng() % 5];
+        std::vector<uint8_t> row(size_t(w) + 1, 7);  // a set byte past the end must not be visited
+        std::vector<int> truth, visited;
+        for (int x = 0; x < w; ++x) {
+            row[size_t(x)] = int(rng() % 100) < density ? uint8_t(1 + rng() % 255) : 0;
+            if (row[size_t(x)]) truth.push_back(x);
+        }
+        for_each_set_pixel(row.data(), w, [&](int x) { visited.push_back(x); });
+        ASSERT_EQ(visited, truth) << "w " << w << " density " << density;
+    }
+}

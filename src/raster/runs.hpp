@@ -54,6 +54,24 @@ inline int next_pixel(const uint8_t* row, int x, int w, bool set) {
     return x;
 }
 
+// Calls f(x) for every x < w with row[x] != 0, in increasing order; f must
+// not change the row. Where the processor has AVX2, thirty-two pixels are
+// tested at a time and each step's set pixels taken from its bit mask (a
+// sparse row costs a step per 32 pixels and little per set pixel).
+template <class F>
+inline void for_each_set_pixel(const uint8_t* row, int w, F&& f) {
+    int x = 0;
+#if defined(__AVX2__)
+    const __m256i zero = _mm256_setzero_si256();
+    for (; x + 32 <= w; x += 32) {
+        const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + x));
+        for (uint32_t set = ~uint32_t(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, zero))); set != 0; set &= set - 1)
+            f(x + std::countr_zero(set));
+    }
+#endif
+    for (x = next_pixel(row, x, w, true); x < w; x = next_pixel(row, x + 1, w, true)) f(x);
+}
+
 // Whether no pixel on the raster's edge is set (false for rasters under
 // 3 x 3): then every set pixel's eight neighbours lie inside it, and a crop's
 // margin makes sure of that.

@@ -78,11 +78,11 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
             for (int x = 0; x < w; ++x) p[x] |= uint8_t(passes(sr[x], s2[x], f[x], f2[x], c[x], c2[x]) << 1);
         }
         const int i0 = r * w;
-        for (int x = next_pixel(p, 0, w, true); x < w; x = next_pixel(p, x + 1, w, true)) {
+        for_each_set_pixel(p, w, [&](int x) {
             const int i = i0 + x;
             if (p[x] & 1) compare(i, i + 1, f[x], f[x + 1], x, r, x + 1, r);
             if (p[x] & 2) compare(i, i + w, f[x], f[x + w], x, r, x, r + 1);
-        }
+        });
         curve_here.swap(curve_below);
     }
     return out;

@@ -95,8 +95,7 @@ double reconstruction_error(const Mask& shape, const Mask& skeleton, const std::
     std::vector<int32_t> centres;
     for (int y = 0; y < h; ++y) {
         const uint8_t* row = skeleton.data.data() + size_t(y) * w;
-        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true))
-            centres.push_back(int32_t(size_t(y) * w + x));
+        for_each_set_pixel(row, w, [&](int x) { centres.push_back(int32_t(size_t(y) * w + x)); });
     }
     return reconstruction_error(shape, centres, distance2);
 }

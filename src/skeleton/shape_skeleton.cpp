@@ -49,8 +49,7 @@ Pixel shift(Pixel p, Pixel o) { return {p.x + o.x, p.y + o.y}; }
 void append_pixels(const Mask& m, Pixel origin, std::vector<Pixel>& out) {
     for (int y = 0; y < m.height; ++y) {
         const uint8_t* row = m.data.data() + size_t(y) * m.width;
-        for (int x = next_pixel(row, 0, m.width, true); x < m.width; x = next_pixel(row, x + 1, m.width, true))
-            out.push_back({x + origin.x, y + origin.y});
+        for_each_set_pixel(row, m.width, [&](int x) { out.push_back({x + origin.x, y + origin.y}); });
     }
 }
 

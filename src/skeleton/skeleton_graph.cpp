@@ -25,10 +25,10 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     } else {
         for (int y = 0; y < h; ++y) {
             const uint8_t* row = s.data.data() + size_t(y) * w;
-            for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x + 1, w, true)) {
+            for_each_set_pixel(row, w, [&](int x) {
                 pixels.push_back(y * w + x);
                 where.push_back({x, y});
-            }
+            });
         }
     }
     const int n_pixels = int(pixels.size());
@@ -58,16 +58,25 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
                 const int x = where[k].x;
                 auto& nb = neighbours[k];
                 nb.fill(-1);
+                // (Counted as they are found: reading nb back right after
+                // these narrow stores would wait for them.)
+                int count = 0;
                 // The same row: the slots just before and after (E 0, W 4).
-                if (k + 1 < row_end && where[k + 1].x == x + 1) nb[0] = k + 1;
-                if (k > row_first && where[k - 1].x == x - 1) nb[4] = k - 1;
+                if (k + 1 < row_end && where[k + 1].x == x + 1) {
+                    nb[0] = k + 1;
+                    ++count;
+                }
+                if (k > row_first && where[k - 1].x == x - 1) {
+                    nb[4] = k - 1;
+                    ++count;
+                }
                 // The row above (NE 1, N 2, NW 3) and below (SW 5, S 6, SE 7).
                 while (up < above_end && where[up].x < x - 1) ++up;
-                for (int q = up; q < above_end && where[q].x <= x + 1; ++q) nb[size_t(2 - (where[q].x - x))] = q;
+                for (int q = up; q < above_end && where[q].x <= x + 1; ++q, ++count)
+                    nb[size_t(2 - (where[q].x - x))] = q;
                 while (down < below_end && where[down].x < x - 1) ++down;
-                for (int q = down; q < below_end && where[q].x <= x + 1; ++q) nb[size_t(6 + (where[q].x - x))] = q;
-                int count = 0;
-                for (const int32_t q : nb) count += q >= 0;
+                for (int q = down; q < below_end && where[q].x <= x + 1; ++q, ++count)
+                    nb[size_t(6 + (where[q].x - x))] = q;
                 degree_slot[k] = uint8_t(count);
             }
             prev_first = row_first;

@@ -218,8 +218,7 @@ void thin_to_one_pixel(Mask& k) {
     std::vector<int32_t> all;
     for (int y = 0; y < k.height; ++y) {
         const uint8_t* row = k.data.data() + size_t(y) * k.width;
-        for (int x = next_pixel(row, 0, k.width, true); x < k.width; x = next_pixel(row, x + 1, k.width, true))
-            all.push_back(y * k.width + x);
+        for_each_set_pixel(row, k.width, [&](int x) { all.push_back(y * k.width + x); });
     }
     thin_rounds(k, std::move(all), true);
 }
