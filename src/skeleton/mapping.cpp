@@ -14,33 +14,28 @@ size_t slot_of(int32_t index, int bits) { return size_t((uint32_t(index) * 26544
 
 }  // namespace
 
-BoundaryParameters::BoundaryParameters(std::vector<std::pair<int32_t, double>> entries) {
+BoundaryParameters::BoundaryParameters(std::vector<BoundaryEntry> entries) {
     // An open-addressing hash table at most two thirds full; entries are
     // written in order, so a pixel traced twice ends with its last one.
     bits_ = 1;
     while ((size_t(1) << bits_) < entries.size() + entries.size() / 2 && bits_ < 31) ++bits_;
-    index_.assign(size_t(1) << bits_, -1);
-    q_.assign(index_.size(), 0.0);
-    const size_t mask = index_.size() - 1;
+    slots_.assign(size_t(1) << bits_, BoundaryEntry{});
+    const size_t mask = slots_.size() - 1;
     for (auto& e : entries) {
-        size_t k = slot_of(e.first, bits_);
-        while (index_[k] >= 0 && index_[k] != e.first) k = (k + 1) & mask;
-        index_[k] = e.first;
-        q_[k] = e.second;
+        size_t k = slot_of(e.index, bits_);
+        while (slots_[k].index >= 0 && slots_[k].index != e.index) k = (k + 1) & mask;
+        slots_[k] = e;
     }
-    std::vector<std::pair<int32_t, double>>().swap(entries);  // not kept through the mapping
+    std::vector<BoundaryEntry>().swap(entries);  // not kept through the mapping
 }
 
-double BoundaryParameters::at(int32_t index) const {
-    const size_t mask = index_.size() - 1;
-    for (size_t k = slot_of(index, bits_);; k = (k + 1) & mask) {
-        if (index_[k] == index) return q_[k];
-        if (index_[k] < 0) return 0.0;
-    }
+const BoundaryEntry& BoundaryParameters::at(int32_t index) const {
+    const size_t mask = slots_.size() - 1;
+    for (size_t k = slot_of(index, bits_);; k = (k + 1) & mask)
+        if (slots_[k].index == index || slots_[k].index < 0) return slots_[k];  // an empty slot reads as no entry
 }
 
-void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
-                   const BoundaryParameters& q_of) {
+void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
     const int w = shape.mask.width, h = shape.mask.height;
     shape.mapping.assign(shape.curves.size(), {});
     shape.boundary_mapping.assign(shape.boundary_curves.size(), {});
@@ -105,7 +100,7 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
                         int x = lx + dx, y = ly + dy;
                         if (x < 0 || y < 0 || x >= w || y >= h) continue;
                         int f = shape.feature[size_t(y) * w + x];
-                        if (f < 0 || (check_curves && curve_of[f] < 0)) continue;
+                        if (f < 0 || (check_curves && traced.at(f).curve < 0)) continue;
                         if (std::find(seen, seen + seen_count, f) != seen + seen_count) continue;
                         seen[seen_count++] = f;
                         uint32_t fx = 0, fy = 0;
@@ -124,13 +119,21 @@ void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
                 }
             };
             choose(false);
-            if ((ms.left && curve_of[ms.left->curve] < 0) || (ms.right && curve_of[ms.right->curve] < 0))
+            const BoundaryEntry* left = ms.left ? &traced.at(ms.left->curve) : nullptr;
+            const BoundaryEntry* right = ms.right ? &traced.at(ms.right->curve) : nullptr;
+            if ((left && left->curve < 0) || (right && right->curve < 0)) {
                 choose(true);
-            for (auto* side : {&ms.left, &ms.right}) {
-                if (!*side) continue;
-                const int32_t f = (*side)->curve;  // the crop index, until here
-                (*side)->curve = curve_of[f];
-                (*side)->q = q_of.at(f);
+                left = ms.left ? &traced.at(ms.left->curve) : nullptr;
+                right = ms.right ? &traced.at(ms.right->curve) : nullptr;
+            }
+            // (The crop index in `curve` until here.)
+            if (left) {
+                ms.left->curve = left->curve;
+                ms.left->q = left->q;
+            }
+            if (right) {
+                ms.right->curve = right->curve;
+                ms.right->q = right->q;
             }
             for (const auto* fpp : {&ms.left, &ms.right}) {
                 if (!*fpp) continue;

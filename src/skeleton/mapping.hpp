@@ -12,26 +12,33 @@
 
 namespace satinflow {
 
-// The parameter q of every traced boundary pixel on its curve, by crop index
-// (a hash table: boundary pixels are few next to the crop's).
+// A traced boundary pixel: its crop index, its boundary curve's ID and its
+// parameter q on that curve.
+struct BoundaryEntry {
+    int32_t index = -1;
+    int32_t curve = -1;
+    double q = 0.0;
+};
+
+// The curve ID and parameter q of every traced boundary pixel, by crop index
+// (a hash table: boundary pixels are few next to the crop's; the three
+// fields of an entry share one slot, so a lookup touches one cache line).
 class BoundaryParameters {
 public:
-    // Takes (crop index >= 0, q) in contour order; a pixel traced twice keeps
-    // its last entry, as the curve ID array does.
-    explicit BoundaryParameters(std::vector<std::pair<int32_t, double>> entries);
-    // 0 for an index without an entry.
-    double at(int32_t index) const;
+    // Takes entries (crop index >= 0) in contour order; a pixel traced twice
+    // keeps its last entry, as the curve ID array does.
+    explicit BoundaryParameters(std::vector<BoundaryEntry> entries);
+    // The entry of a crop index; one with curve -1 and q 0 for an index
+    // without one.
+    const BoundaryEntry& at(int32_t index) const;
 
 private:
-    std::vector<int32_t> index_;  // per slot: the crop index, -1 when empty
-    std::vector<double> q_;       // per slot: its q
-    int bits_ = 1;                // 2^bits_ slots
+    std::vector<BoundaryEntry> slots_;  // index -1: empty
+    int bits_ = 1;                      // 2^bits_ slots
 };
 
 // Needs shape.feature, curves, boundary_curves and contours; fills
-// shape.mapping and shape.boundary_mapping. `curve_of` gives, per crop pixel,
-// the curve ID of a traced boundary pixel (-1 elsewhere).
-void build_mapping(ShapeSkeleton& shape, const std::vector<int32_t>& curve_of,
-                   const BoundaryParameters& q_of);
+// shape.mapping and shape.boundary_mapping.
+void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced);
 
 }  // namespace satinflow

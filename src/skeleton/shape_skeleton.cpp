@@ -104,7 +104,7 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
 // Step 1: every contour traced and fitted; boundary curves get their IDs, and
 // every traced pixel its curve (in `curve_of`, crop-indexed) and parameter.
 void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int32_t>& curve_of,
-                    std::vector<std::pair<int32_t, double>>& q_entries) {
+                    std::vector<BoundaryEntry>& q_entries) {
     const int w = s.mask.width;
     const ContourFitOptions fit_options{o.T, o.linear};
     std::vector<TracedContour> traced_contours = trace_contours(s.mask);
@@ -136,7 +136,7 @@ void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int3
             const int id = base + fit.piece_of[i];
             c.pixels.push_back({shift(p, s.origin), id, fit.t[i]});
             curve_of[size_t(p.y) * w + p.x] = id;
-            q_entries.push_back({p.y * w + p.x, fit.t[i]});
+            q_entries.push_back({p.y * w + p.x, id, fit.t[i]});
         }
         s.contours.push_back(std::move(c));
     }
@@ -190,7 +190,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
 
     // 1. Contours and boundary curves with IDs.
     std::vector<int32_t> curve_of(npix, -1);
-    std::vector<std::pair<int32_t, double>> q_entries;
+    std::vector<BoundaryEntry> q_entries;
     fit_boundaries(s, o, curve_of, q_entries);
     s.times.contour_ms = clock.lap();
 
@@ -201,6 +201,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
 
     // 3. Integer medial axis with the boundary-ID rule.
     Mask ima = integer_medial_axis(crop, s.feature, curve_of);
+    std::vector<int32_t>().swap(curve_of);  // the mapping finds curve IDs in q_entries' table
     append_pixels(ima, origin, s.medial_axis);
     s.times.medial_axis_ms = clock.lap();
 
@@ -231,7 +232,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     s.times.vectorization_ms = clock.lap();
 
     // 8. Boundary-skeleton mapping.
-    if (o.mapping) build_mapping(s, curve_of, BoundaryParameters(std::move(q_entries)));
+    if (o.mapping) build_mapping(s, BoundaryParameters(std::move(q_entries)));
     s.times.mapping_ms = clock.lap();
     return s;
 }
