@@ -1,6 +1,7 @@
 #include "skeleton/medial_axis.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -39,19 +40,31 @@ Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
     const uint8_t* s = shape.data.data();
     std::vector<int32_t> curve_here(w), curve_below(w);
     std::vector<uint8_t> pass(w);
-    // (Eight gathered at a time where the processor can: the loads then
-    // overlap instead of waiting one after another on the branch.)
+    // (Eight at a time where the processor can: a background pixel is its
+    // own feature point, so its curve is read in a row with the others;
+    // the shape pixels' are gathered, and a run of eight without one needs
+    // no gather.)
     const int32_t* curve = curve_of.data();
     auto curves_of_row = [&](int r, std::vector<int32_t>& cf) {
         const int32_t* f = ft + size_t(r) * w;
         int32_t* out_row = cf.data();
         int x = 0;
 #if defined(__AVX2__)
-        const __m256i none = _mm256_set1_epi32(-1);
+        const __m256i none = _mm256_set1_epi32(-1), zero = _mm256_setzero_si256();
+        const uint8_t* sr = s + size_t(r) * w;
+        const int32_t* own = curve + size_t(r) * w;
         for (; x + 8 <= w; x += 8) {
-            const __m256i fv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(f + x));
-            const __m256i has = _mm256_cmpgt_epi32(fv, none);  // f >= 0: load its curve
-            const __m256i c = _mm256_mask_i32gather_epi32(none, curve, fv, has, 4);
+            uint64_t bytes;
+            std::memcpy(&bytes, sr + x, 8);
+            __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(own + x));
+            if (bytes != 0) {
+                const __m256i fv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(f + x));
+                const __m256i in_shape = _mm256_cmpgt_epi32(
+                    _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(int64_t(bytes))), zero);
+                // Shape pixels: the feature's curve, -1 without a feature.
+                c = _mm256_blendv_epi8(c, none, in_shape);
+                c = _mm256_mask_i32gather_epi32(c, curve, fv, _mm256_and_si256(in_shape, _mm256_cmpgt_epi32(fv, none)), 4);
+            }
             _mm256_storeu_si256(reinterpret_cast<__m256i*>(out_row + x), c);
         }
 #endif

@@ -14,8 +14,10 @@
 
 namespace satinflow {
 
-// `curve_of` gives the boundary curve ID of every background pixel that can be
-// a feature point (-1 elsewhere). Returns a mask of medial axis pixels.
+// `feature` as feature_transform gives it (a background pixel is its own
+// feature point); `curve_of` gives the boundary curve ID of every background
+// pixel that can be a feature point (-1 elsewhere). Returns a mask of medial
+// axis pixels.
 Mask integer_medial_axis(const Mask& shape, const std::vector<int32_t>& feature,
                          const std::vector<int32_t>& curve_of);
 
