@@ -1500,11 +1500,50 @@ TEST(Runs, NextPixelAgreesWithAPlainScan) {
     }
 }
 
+TEST(Runs, RunsOfAreTheMaximalRunsOfAPlainScan) {
+    // Masks up to 200 wide (the 32-pixel steps end everywhere, and runs
+    // cross them), from empty to full, with values other than 1: runs_of
+    // lists, row by row, exactly the maximal runs of set (or unset) pixels.
+    std::mt19937 rng(406);
+    for (int trial = 0; trial < 300; ++trial) {
+        const int w = int(rng() % 201), h = 1 + int(rng() % 4);
+        const int density = std::array{0, 3, 50, 97, 100}[rng() % 5];
+        Mask m(w, h);
+        for (auto& v : m.data) v = int(rng() % 100) < density ? uint8_t(1 + rng() % 255) : 0;
+        for (const bool set : {false, true}) {
+            std::vector<satinflow::Run> truth;
+            std::vector<size_t> begin;
+            for (int y = 0; y < h; ++y) {
+                begin.push_back(truth.size());
+                for (int x = 0; x < w;) {
+                    if ((m.at(x, y) != 0) != set) {
+                        ++x;
+                        continue;
+                    }
+                    const int x0 = x;
+                    while (x < w && (m.at(x, y) != 0) == set) ++x;
+                    truth.push_back({y, x0, x - 1});
+                }
+            }
+            begin.push_back(truth.size());
+            const Runs r = runs_of(m, set);
+            ASSERT_EQ(r.runs.size(), truth.size()) << "w " << w << " set " << set;
+            for (size_t i = 0; i < truth.size(); ++i) {
+                EXPECT_EQ(r.runs[i].y, truth[i].y);
+                EXPECT_EQ(r.runs[i].x0, truth[i].x0);
+                EXPECT_EQ(r.runs[i].x1, truth[i].x1);
+            }
+            EXPECT_EQ(r.row_begin, begin);
+        }
+    }
+}
+
 TEST(Runs, EachSetPixelIsVisitedOnceInOrder) {
     // Rows of every length up to 200 (the 32-pixel steps end everywhere),
     // from empty to full, with values other than 1 among the set pixels:
-    // for_each_set_pixel visits exactly the nonzero columns, in increasing
-    // order, as a pixel-by-pixel scan lists them.
+    // for_each_set_pixel visits exactly the nonzero columns (without those
+    // set in a second row, when one is given), in increasing order, as a
+    // pixel-by-pixel scan lists them.
     std::mt19937 rng(405);
     for (int trial = 0; trial < 600; ++trial) {
         const int w = int(rng() % 201);
@@ -1517,5 +1556,14 @@ TEST(Runs, EachSetPixelIsVisitedOnceInOrder) {
         }
         for_each_set_pixel(row.data(), w, [&](int x) { visited.push_back(x); });
         ASSERT_EQ(visited, truth) << "w " << w << " density " << density;
+        // With a second row whose set pixels are left out.
+        std::vector<uint8_t> unset(size_t(w) + 1, 0);
+        std::vector<int> truth2, visited2;
+        for (int x = 0; x < w; ++x) {
+            unset[size_t(x)] = rng() % 3 == 0 ? uint8_t(1 + rng() % 255) : 0;
+            if (row[size_t(x)] && !unset[size_t(x)]) truth2.push_back(x);
+        }
+        for_each_set_pixel(row.data(), w, [&](int x) { visited2.push_back(x); }, unset.data());
+        ASSERT_EQ(visited2, truth2) << "w " << w << " density " << density;
     }
 }

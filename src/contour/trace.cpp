@@ -70,18 +70,17 @@ std::vector<TracedContour> trace_contours(const Mask& m) {
     for (int y = 1; y < m.height; ++y) {
         const uint8_t* row = m.data.data() + size_t(y) * m.width;
         const uint8_t* above = row - m.width;
-        // Such an edge lies under a background pixel of the row above, along
-        // one of the row's runs of shape pixels.
-        for (int x = next_pixel(row, 0, m.width, true); x < m.width; x = next_pixel(row, x, m.width, true)) {
-            const int end = next_pixel(row, x, m.width, false);
-            for (x = next_pixel(above, x, end, false); x < end; x = next_pixel(above, x + 1, end, false)) {
-                if (top_done[size_t(y) * m.width + x]) continue;
+        // Such an edge lies on a shape pixel under a background pixel.
+        for_each_set_pixel(
+            row, m.width,
+            [&](int x) {
+                if (top_done[size_t(y) * m.width + x]) return;
                 TracedContour c;
                 c.hole = !out.empty();
                 c.pixels = framed ? follow<true>(m, x, y, 0, top_done) : follow<false>(m, x, y, 0, top_done);
                 out.push_back(std::move(c));
-            }
-        }
+            },
+            above);
     }
     return out;
 }

@@ -10,7 +10,30 @@ Runs runs_of(const Mask& m, bool set) {
     for (int y = 0; y < m.height; ++y) {
         r.row_begin[y] = r.runs.size();
         const uint8_t* row = m.data.data() + size_t(y) * m.width;
-        for (int x = next_pixel(row, 0, m.width, set); x < m.width; x = next_pixel(row, x, m.width, set)) {
+        int x = 0;
+        int start = -1;  // the first column of the run that is open, -1 when none is
+#if defined(__AVX2__)
+        // Thirty-two pixels a step: the bits where a pixel differs from the
+        // one before it (the step's first from the open run) are where runs
+        // start and end, in turn.
+        for (; x + 32 <= m.width; x += 32) {
+            const uint32_t bits = set ? detail::set_bits32(row + x) : ~detail::set_bits32(row + x);
+            for (uint32_t edges = bits ^ (bits << 1 | uint32_t(start >= 0)); edges != 0; edges &= edges - 1) {
+                const int at = x + std::countr_zero(edges);
+                if (start < 0) {
+                    start = at;
+                } else {
+                    r.runs.push_back({y, start, at - 1});
+                    start = -1;
+                }
+            }
+        }
+#endif
+        if (start >= 0) {
+            x = next_pixel(row, x, m.width, !set);
+            r.runs.push_back({y, start, x - 1});
+        }
+        for (x = next_pixel(row, x, m.width, set); x < m.width; x = next_pixel(row, x, m.width, set)) {
             const int x0 = x;
             x = next_pixel(row, x, m.width, !set);
             r.runs.push_back({y, x0, x - 1});

@@ -54,22 +54,33 @@ inline int next_pixel(const uint8_t* row, int x, int w, bool set) {
     return x;
 }
 
-// Calls f(x) for every x < w with row[x] != 0, in increasing order; f must
-// not change the row. Where the processor has AVX2, thirty-two pixels are
-// tested at a time and each step's set pixels taken from its bit mask (a
-// sparse row costs a step per 32 pixels and little per set pixel).
+#if defined(__AVX2__)
+namespace detail {
+// Bit i set where p[i] != 0, for the 32 bytes from p.
+inline uint32_t set_bits32(const uint8_t* p) {
+    const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    return ~uint32_t(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, _mm256_setzero_si256())));
+}
+}  // namespace detail
+#endif
+
+// Calls f(x) for every x < w with row[x] != 0 and, when `unset` is given,
+// unset[x] == 0, in increasing order; f must not change either row. Where
+// the processor has AVX2, thirty-two pixels are tested at a time and each
+// step's pixels taken from its bit mask (a sparse row costs a step per 32
+// pixels and little per pixel found).
 template <class F>
-inline void for_each_set_pixel(const uint8_t* row, int w, F&& f) {
+inline void for_each_set_pixel(const uint8_t* row, int w, F&& f, const uint8_t* unset = nullptr) {
     int x = 0;
 #if defined(__AVX2__)
-    const __m256i zero = _mm256_setzero_si256();
     for (; x + 32 <= w; x += 32) {
-        const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(row + x));
-        for (uint32_t set = ~uint32_t(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, zero))); set != 0; set &= set - 1)
-            f(x + std::countr_zero(set));
+        uint32_t bits = detail::set_bits32(row + x);
+        if (unset) bits &= ~detail::set_bits32(unset + x);
+        for (; bits != 0; bits &= bits - 1) f(x + std::countr_zero(bits));
     }
 #endif
-    for (x = next_pixel(row, x, w, true); x < w; x = next_pixel(row, x + 1, w, true)) f(x);
+    for (x = next_pixel(row, x, w, true); x < w; x = next_pixel(row, x + 1, w, true))
+        if (!unset || !unset[x]) f(x);
 }
 
 // Whether no pixel on the raster's edge is set (false for rasters under
