@@ -2,6 +2,8 @@
 // mapping and point queries, each against a property or a brute force.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "contour/fit.hpp"
 #include "contour/trace.hpp"
 #include "geometry/bezier_nearest.hpp"
@@ -203,6 +205,59 @@ TEST(Mapping, FeaturePointsLieOnTheirSidesAndCurves) {
             EXPECT_LE(bm.q_min, bm.q_max);
         }
     EXPECT_EQ(from_boundary, sides);
+}
+
+TEST(Mapping, EachSideGetsItsMostPerpendicularCandidate) {
+    // The definition, written plainly: the candidates of a sample are the
+    // feature points of its pixel and of the pixel's eight neighbours, in
+    // row order; on each side of the curve's tangent (the sign of
+    // cross(tan, v), v from the curve point to the candidate) the one most
+    // perpendicular to it, the largest |cross(tan, v)| / (|v| |tan|), the
+    // first of equals.
+    for (const char* file : {"asolis/B.png", "mpeg7/deer-1.png", "mpeg7/octopus-1.png"}) {
+        auto r = skeleton_file(file);
+        const auto& s = largest(r);
+        const int w = s.mask.width, h = s.mask.height;
+        size_t checked = 0;
+        for (auto& c : s.curves)
+            for (const MappingSample& ms : s.mapping[c.id]) {
+                const Vec2 at = c.bezier.eval(ms.t);
+                Vec2 tan = c.bezier.derivative(ms.t);
+                if (norm2(tan) < 1e-12) tan = c.bezier.p[3] - c.bezier.p[0];
+                if (norm2(tan) < 1e-12) continue;
+                std::optional<Vec2> left, right;
+                double best_left = -1, best_right = -1;
+                const int lx = ms.pixel.x - s.origin.x, ly = ms.pixel.y - s.origin.y;
+                for (int y = ly - 1; y <= ly + 1; ++y)
+                    for (int x = lx - 1; x <= lx + 1; ++x) {
+                        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+                        const int32_t f = s.feature[size_t(y) * w + x];
+                        if (f < 0) continue;
+                        const Vec2 pos{double(f % w + s.origin.x), double(f / w + s.origin.y)};
+                        const Vec2 v = pos - at;
+                        if (norm(v) < 1e-9) continue;
+                        const double side = cross(tan, v) / (norm(v) * norm(tan));
+                        if (side < 0 && -side > best_left) {
+                            best_left = -side;
+                            left = pos;
+                        }
+                        if (side > 0 && side > best_right) {
+                            best_right = side;
+                            right = pos;
+                        }
+                    }
+                ASSERT_EQ(bool(ms.left), bool(left)) << file;
+                ASSERT_EQ(bool(ms.right), bool(right)) << file;
+                if (left) {
+                    EXPECT_EQ(ms.left->pos, *left) << file;
+                }
+                if (right) {
+                    EXPECT_EQ(ms.right->pos, *right) << file;
+                }
+                ++checked;
+            }
+        EXPECT_GT(checked, 100u) << file;
+    }
 }
 
 TEST(Query, AgreesWithBruteForce) {

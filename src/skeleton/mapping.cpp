@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/lanes.hpp"
 #include "raster/row_divider.hpp"
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 namespace satinflow {
 
@@ -11,6 +16,59 @@ namespace {
 
 // Fibonacci hashing of a crop index into a table of 2^bits slots.
 size_t slot_of(int32_t index, int bits) { return size_t((uint32_t(index) * 2654435769u) >> (32 - bits)); }
+
+// Square roots lane by lane (correctly rounded, as std::sqrt).
+Quad sqrt4(Quad v) {
+#if defined(__AVX__)
+    return Quad(_mm256_sqrt_pd(__m256d(v)));
+#else
+    return Quad{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+#endif
+}
+
+// The nine candidates of a sample at crop pixel (lx, ly), in row order (the
+// pixel's and its eight neighbours' feature points): feature index (-1 for
+// none, for a neighbour outside the crop, and, with `traced`, for a feature
+// point without a curve ID), position, distance |v| to the curve point c and
+// side cross(tan, v) / (|v| |tan|), v = position - c. Distances and sides are
+// computed four lanes at a time with the scalar operations in their order
+// (the same bits), all nine at once, so that their square roots and
+// divisions overlap instead of waiting on the choice's branches.
+struct Candidates {
+    int32_t f[12];
+    double x[12], y[12], len[12], side[12];
+};
+
+// `Checked`: the neighbourhood may leave the crop, or `traced` is given;
+// otherwise neither (the common case, without those tests).
+template <bool Checked>
+void weigh_candidates(const ShapeSkeleton& shape, int lx, int ly, const RowDivider& rows, Vec2 c, Vec2 tan,
+                      double tan_len, const BoundaryParameters* traced, Candidates& k) {
+    const int w = shape.mask.width, h = shape.mask.height;
+    for (int g = 0; g < 12; g += 4) {
+        // (The lanes are put together in registers: loading them from the
+        // scalars just stored would wait for the stores.)
+        double lane_x[4], lane_y[4];
+        for (int l = 0; l < 4; ++l) {
+            const int j = g + l, x = lx + j % 3 - 1, y = ly + j / 3 - 1;
+            int32_t f = -1;
+            if (j < 9 && (!Checked || (x >= 0 && y >= 0 && x < w && y < h))) f = shape.feature[size_t(y) * w + x];
+            if (Checked && f >= 0 && traced && traced->at(f).curve < 0) f = -1;
+            k.f[j] = f;
+            uint32_t fx = 0, fy = 0;
+            if (f >= 0) rows.split(uint32_t(f), fx, fy);
+            k.x[j] = lane_x[l] = double(int(fx) + shape.origin.x);
+            k.y[j] = lane_y[l] = double(int(fy) + shape.origin.y);
+        }
+        const Quad px = {lane_x[0], lane_x[1], lane_x[2], lane_x[3]};
+        const Quad py = {lane_y[0], lane_y[1], lane_y[2], lane_y[3]};
+        const Quad vx = px - c.x, vy = py - c.y;
+        const Quad len = sqrt4(vx * vx + vy * vy);
+        const Quad side = (tan.x * vy - tan.y * vx) / (len * tan_len);
+        __builtin_memcpy(k.len + g, &len, sizeof len);
+        __builtin_memcpy(k.side + g, &side, sizeof side);
+    }
+}
 
 }  // namespace
 
@@ -79,9 +137,7 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
             if (norm2(tan) < 1e-12) tan = sc.bezier.p[3] - sc.bezier.p[0];
             const double tan2 = norm2(tan), tan_len = std::sqrt(tan2);
             // Candidates: feature points of the pixel and its 8 neighbours; on
-            // each side the most perpendicular one. Neighbours often share a
-            // feature point, which is weighed once (again it would change
-            // nothing: only a strictly better candidate wins).
+            // each side the most perpendicular one.
             const int lx = p.x - shape.origin.x, ly = p.y - shape.origin.y;
             // Every candidate is a traced pixel (a background pixel nearest
             // to a shape pixel is 4-adjacent to the shape, and a neighbour
@@ -92,30 +148,23 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
             auto choose = [&](bool check_curves) {
                 ms.left.reset();
                 ms.right.reset();
+                if (tan2 < 1e-12) return;
+                Candidates k;
+                if (!check_curves && lx >= 1 && ly >= 1 && lx + 1 < w && ly + 1 < h)
+                    weigh_candidates<false>(shape, lx, ly, rows, c, tan, tan_len, nullptr, k);
+                else
+                    weigh_candidates<true>(shape, lx, ly, rows, c, tan, tan_len, check_curves ? &traced : nullptr, k);
+                // y points down: a negative cross product is on the left.
+                // (A repeated feature point weighs what its first occurrence
+                // did: never strictly better.) The parameter q is looked up
+                // once a side is chosen.
                 double best_left = -1, best_right = -1;
-                int seen[9];
-                int seen_count = 0;
-                for (int dy = -1; dy <= 1 && tan2 >= 1e-12; ++dy) {
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        int x = lx + dx, y = ly + dy;
-                        if (x < 0 || y < 0 || x >= w || y >= h) continue;
-                        int f = shape.feature[size_t(y) * w + x];
-                        if (f < 0 || (check_curves && traced.at(f).curve < 0)) continue;
-                        if (std::find(seen, seen + seen_count, f) != seen + seen_count) continue;
-                        seen[seen_count++] = f;
-                        uint32_t fx = 0, fy = 0;
-                        rows.split(uint32_t(f), fx, fy);
-                        Vec2 fp{double(int(fx) + shape.origin.x), double(int(fy) + shape.origin.y)};
-                        Vec2 v = fp - c;
-                        double len = norm(v);
-                        if (len < 1e-9) continue;
-                        double side = cross(tan, v) / (len * tan_len);
-                        // y points down: a negative cross product is on the left.
-                        // The parameter q is looked up once a side is chosen.
-                        FeaturePoint pt{fp, f, 0.0};
-                        if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
-                        if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
-                    }
+                for (int j = 0; j < 9; ++j) {
+                    if (k.f[j] < 0 || k.len[j] < 1e-9) continue;
+                    const double side = k.side[j];
+                    const FeaturePoint pt{Vec2{k.x[j], k.y[j]}, k.f[j], 0.0};
+                    if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
+                    if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
                 }
             };
             choose(false);
