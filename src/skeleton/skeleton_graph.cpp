@@ -39,6 +39,9 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     // They are found by merging each row's pixels with those of the rows
     // above and below (all sorted by column), without a raster-sized index.
     std::vector<std::array<int32_t, 8>> neighbours(pixels.size());
+    // ... and the first two found, in any order: a pixel that is no node
+    // has exactly two, which is all a walk through it needs.
+    std::vector<std::array<int32_t, 2>> two(pixels.size());
     std::vector<int> node_slot(pixels.size(), -1);
     std::vector<uint8_t> degree_slot(pixels.size(), 0), visited_slot(pixels.size(), 0);
     {
@@ -57,26 +60,25 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             for (int k = row_first; k < row_end; ++k) {
                 const int x = where[k].x;
                 auto& nb = neighbours[k];
+                auto& first_two = two[k];
                 nb.fill(-1);
+                first_two = {-1, -1};
                 // (Counted as they are found: reading nb back right after
                 // these narrow stores would wait for them.)
                 int count = 0;
                 // The same row: the slots just before and after (E 0, W 4).
-                if (k + 1 < row_end && where[k + 1].x == x + 1) {
-                    nb[0] = k + 1;
+                auto found = [&](size_t d, int q) {
+                    nb[d] = q;
+                    if (count < 2) first_two[size_t(count)] = q;
                     ++count;
-                }
-                if (k > row_first && where[k - 1].x == x - 1) {
-                    nb[4] = k - 1;
-                    ++count;
-                }
+                };
+                if (k + 1 < row_end && where[k + 1].x == x + 1) found(0, k + 1);
+                if (k > row_first && where[k - 1].x == x - 1) found(4, k - 1);
                 // The row above (NE 1, N 2, NW 3) and below (SW 5, S 6, SE 7).
                 while (up < above_end && where[up].x < x - 1) ++up;
-                for (int q = up; q < above_end && where[q].x <= x + 1; ++q, ++count)
-                    nb[size_t(2 - (where[q].x - x))] = q;
+                for (int q = up; q < above_end && where[q].x <= x + 1; ++q) found(size_t(2 - (where[q].x - x)), q);
                 while (down < below_end && where[down].x < x - 1) ++down;
-                for (int q = down; q < below_end && where[q].x <= x + 1; ++q, ++count)
-                    nb[size_t(6 + (where[q].x - x))] = q;
+                for (int q = down; q < below_end && where[q].x <= x + 1; ++q) found(size_t(6 + (where[q].x - x)), q);
                 degree_slot[k] = uint8_t(count);
             }
             prev_first = row_first;
@@ -195,18 +197,15 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
                 visited_slot[q] = 1;
                 int prev = a, cur = q;
                 while (node_slot[cur] < 0) {
-                    int next = -1;
-                    for_neighbours(cur, [&](int r) {
-                        if (next < 0 && r != prev && !visited_slot[r] && node_slot[r] != from) next = r;
-                    });
-                    if (next < 0) {
-                        // Back to the start node, or into an already walked pixel.
-                        for_neighbours(cur, [&](int r) {
-                            if (next < 0 && r != prev && node_slot[r] >= 0) next = r;
-                        });
+                    // A pixel that is no node has two neighbours, prev and
+                    // the next one: a node's pixel (another node, or back to
+                    // the start) ends the chain; an already walked pixel
+                    // ends the walk without a chain.
+                    const int next = two[size_t(cur)][0] == prev ? two[size_t(cur)][1] : two[size_t(cur)][0];
+                    if (node_slot[next] < 0) {
+                        if (visited_slot[next]) break;
+                        visited_slot[next] = 1;
                     }
-                    if (next < 0) break;
-                    if (node_slot[next] < 0) visited_slot[next] = 1;
                     chain.push_back(where[next]);
                     prev = cur;
                     cur = next;
