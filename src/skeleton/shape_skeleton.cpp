@@ -1,5 +1,6 @@
 // One shape from its mask to its vectorized skeleton and mapping: the steps of
 // thesis chapter 3 in the order the data flows.
+#include <array>
 #include <chrono>
 
 #include "contour/fit.hpp"
@@ -76,27 +77,47 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
     for (size_t i = 0; i < parent.size(); ++i) roots += find(int(i)) == int(i);
     s.components = roots + loops;
 
+    // A pixel's share of the Euler number depends only on its eight
+    // neighbours: a table by neighbourhood code.
+    static const std::array<int8_t, 256> kEulerShare = [] {
+        std::array<int8_t, 256> t{};
+        // Directions of the code's bits: E, NE, N, NW, W, SW, S, SE (y down).
+        constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
+        for (int code = 0; code < 256; ++code) {
+            auto set = [&](int dx, int dy) {
+                if (dx == 0 && dy == 0) return 1;
+                for (int d = 0; d < 8; ++d)
+                    if (kDx[d] == dx && kDy[d] == dy) return (code >> d) & 1;
+                return 0;
+            };
+            int e = 1;
+            // Pairs counted from their upper or left pixel: E, SW, S, SE.
+            e -= set(1, 0) + set(-1, 1) + set(0, 1) + set(1, 1);
+            // 2 x 2 windows counted from their first set pixel in raster order.
+            for (int wy = -1; wy <= 0; ++wy)
+                for (int wx = -1; wx <= 0; ++wx) {
+                    const int a = set(wx, wy), b = set(wx + 1, wy), c = set(wx, wy + 1), d = set(wx + 1, wy + 1);
+                    const bool first = a ? wx == 0 && wy == 0 : b ? wx + 1 == 0 && wy == 0 : c ? wx == 0 && wy + 1 == 0 : true;
+                    if (!first) continue;
+                    const int n = a + b + c + d;
+                    if (n == 3) e += 1;      // one triangle
+                    if (n == 4) e += 4 - 1;  // four triangles, less the full block
+                }
+            t[size_t(code)] = int8_t(e);
+        }
+        return t;
+    }();
     int64_t euler = 0;
     // (Without a skeleton pixel on the crop's edge, every pixel looked at
     // is inside it.)
     const bool framed = edge_is_clear(skel);
     const int w = skel.width;
-    auto get = [&](int x, int y) -> int { return framed ? skel.data[size_t(y) * w + x] : skel.get(x, y); };
+    auto get = [&](int x, int y) -> int { return framed ? skel.data[size_t(y) * w + x] != 0 : skel.get(x, y) != 0; };
     for (const Pixel& g : s.skeleton_pixels) {
         const int x = g.x - s.origin.x, y = g.y - s.origin.y;
-        euler += 1;
-        // Pairs counted from their upper or left pixel: E, SW, S, SE.
-        euler -= get(x + 1, y) + get(x - 1, y + 1) + get(x, y + 1) + get(x + 1, y + 1);
-        // 2 x 2 windows counted from their first set pixel in raster order.
-        for (int wy = y - 1; wy <= y; ++wy)
-            for (int wx = x - 1; wx <= x; ++wx) {
-                const int a = get(wx, wy), b = get(wx + 1, wy), c = get(wx, wy + 1), d = get(wx + 1, wy + 1);
-                const Pixel first = a ? Pixel{wx, wy} : b ? Pixel{wx + 1, wy} : c ? Pixel{wx, wy + 1} : Pixel{wx + 1, wy + 1};
-                if (!(first == Pixel{x, y})) continue;
-                const int n = a + b + c + d;
-                if (n == 3) euler += 1;      // one triangle
-                if (n == 4) euler += 4 - 1;  // four triangles, less the full block
-            }
+        const int code = get(x + 1, y) | get(x + 1, y - 1) << 1 | get(x, y - 1) << 2 | get(x - 1, y - 1) << 3 |
+                         get(x - 1, y) << 4 | get(x - 1, y + 1) << 5 | get(x, y + 1) << 6 | get(x + 1, y + 1) << 7;
+        euler += kEulerShare[size_t(code)];
     }
     s.cycles = s.components - int(euler);
 }
