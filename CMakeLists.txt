@@ -27,14 +27,20 @@ add_compile_options(-fno-math-errno)
 # default otherwise; default: the compiler's default; anything else is
 # passed to -march (the binaries then need such a processor).
 set(SATINFLOW_ARCH "auto" CACHE STRING "Instruction set: auto, default or an -march value")
+# Sets OUT to LEVEL (x86-64-v3 or -v4) when cmake/cpu_has_<level>.cpp, built
+# and run here, says this machine runs it.
+function(satinflow_cpu_runs LEVEL OUT)
+  string(REPLACE "-" "_" name ${LEVEL})
+  try_run(SATINFLOW_${name}_RUN SATINFLOW_${name}_COMPILE ${CMAKE_BINARY_DIR}/cpu_check_${name}
+          ${CMAKE_SOURCE_DIR}/cmake/cpu_has_${name}.cpp)
+  if(SATINFLOW_${name}_COMPILE AND SATINFLOW_${name}_RUN EQUAL 0)
+    set(${OUT} ${LEVEL} PARENT_SCOPE)
+  endif()
+endfunction()
 set(SATINFLOW_MARCH "")
 if(SATINFLOW_ARCH STREQUAL "auto")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT CMAKE_CROSSCOMPILING)
-    try_run(SATINFLOW_V3_RUN SATINFLOW_V3_COMPILE ${CMAKE_BINARY_DIR}/cpu_check
-            ${CMAKE_SOURCE_DIR}/cmake/cpu_has_x86_64_v3.cpp)
-    if(SATINFLOW_V3_COMPILE AND SATINFLOW_V3_RUN EQUAL 0)
-      set(SATINFLOW_MARCH x86-64-v3)
-    endif()
+    satinflow_cpu_runs(x86-64-v3 SATINFLOW_MARCH)
   endif()
 elseif(NOT SATINFLOW_ARCH STREQUAL "default")
   set(SATINFLOW_MARCH ${SATINFLOW_ARCH})
@@ -45,11 +51,7 @@ endif()
 # x86-64-v4 when the machine that builds has it (the rest gains nothing).
 set(SATINFLOW_KERNEL_MARCH "")
 if(SATINFLOW_ARCH STREQUAL "auto" AND SATINFLOW_MARCH STREQUAL "x86-64-v3")
-  try_run(SATINFLOW_V4_RUN SATINFLOW_V4_COMPILE ${CMAKE_BINARY_DIR}/cpu_check_v4
-          ${CMAKE_SOURCE_DIR}/cmake/cpu_has_x86_64_v4.cpp)
-  if(SATINFLOW_V4_COMPILE AND SATINFLOW_V4_RUN EQUAL 0)
-    set(SATINFLOW_KERNEL_MARCH x86-64-v4)
-  endif()
+  satinflow_cpu_runs(x86-64-v4 SATINFLOW_KERNEL_MARCH)
 endif()
 if(SATINFLOW_MARCH)
   add_compile_options(-march=${SATINFLOW_MARCH})

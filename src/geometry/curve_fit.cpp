@@ -28,7 +28,7 @@ void newton_steps(const Bezier& c, std::span<const Vec2> pts, std::span<const Ve
     size_t i = 1;
     for (; i + 4 < n; i += 4) {
         const Quad tt = {t[i], t[i + 1], t[i + 2], t[i + 3]};
-        const Derivatives4 d = derivatives4(c, tt);
+        const DerivativesOf<Quad> d = derivatives_of(c, tt);
         const Quad dx = xs4(on.data() + i) - xs4(pts.data() + i);
         const Quad dy = ys4(on.data() + i) - ys4(pts.data() + i);
         const Quad f = dx * d.d1x + dy * d.d1y;

@@ -41,7 +41,5 @@ inline DerivativesOf<V> derivatives_of(const Bezier& c, V t) {
     return {a0.x * w0 + a1.x * w1 + a2.x * w2, a0.y * w0 + a1.y * w1 + a2.y * w2, s0.x * v0 + s1.x * v1,
             s0.y * v0 + s1.y * v1};
 }
-using Derivatives4 = DerivativesOf<Quad>;
-inline Derivatives4 derivatives4(const Bezier& c, Quad t) { return derivatives_of(c, t); }
 
 }  // namespace satinflow

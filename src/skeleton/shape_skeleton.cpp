@@ -81,7 +81,8 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
     // neighbours: a table by neighbourhood code.
     static const std::array<int8_t, 256> kEulerShare = [] {
         std::array<int8_t, 256> t{};
-        // Directions of the code's bits: E, NE, N, NW, W, SW, S, SE (y down).
+        // Directions of the code's bits (those of neighbourhood()): E, NE,
+        // N, NW, W, SW, S, SE (y down).
         constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, kDy[8] = {0, -1, -1, -1, 0, 1, 1, 1};
         for (int code = 0; code < 256; ++code) {
             auto set = [&](int dx, int dy) {
@@ -108,17 +109,8 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
         return t;
     }();
     int64_t euler = 0;
-    // (Without a skeleton pixel on the crop's edge, every pixel looked at
-    // is inside it.)
-    const bool framed = edge_is_clear(skel);
-    const int w = skel.width;
-    auto get = [&](int x, int y) -> int { return framed ? skel.data[size_t(y) * w + x] != 0 : skel.get(x, y) != 0; };
-    for (const Pixel& g : s.skeleton_pixels) {
-        const int x = g.x - s.origin.x, y = g.y - s.origin.y;
-        const int code = get(x + 1, y) | get(x + 1, y - 1) << 1 | get(x, y - 1) << 2 | get(x - 1, y - 1) << 3 |
-                         get(x - 1, y) << 4 | get(x - 1, y + 1) << 5 | get(x, y + 1) << 6 | get(x + 1, y + 1) << 7;
-        euler += kEulerShare[size_t(code)];
-    }
+    for (const Pixel& g : s.skeleton_pixels)
+        euler += kEulerShare[neighbourhood(skel, g.x - s.origin.x, g.y - s.origin.y)];
     s.cycles = s.components - int(euler);
 }
 
