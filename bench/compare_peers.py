@@ -17,7 +17,11 @@ the same pixels) it times, on one thread, with the median of R repeats:
   skimage.morphology.skeletonize(mask)
 
 and runs satinflow_stage_times on the same file right after (so both sides see
-about the same machine load), then prints Markdown tables with the ratios and
+about the same machine load). For the flatness of our time per pixel it also
+runs satinflow alone on the 512^2 shape tiled to 1024^2..4096^2 (the scaled
+shape's boundary grows with its side only, so its small sizes have up to 8
+times the boundary per pixel; the tiled ones have the same at every size).
+It then prints Markdown tables with the ratios and
 whether each performance target is met. With --rounds N every input is
 measured N times, the inputs taking turns, and the medians over the rounds
 are reported (a machine whose speed drifts then weighs on both sides alike).
@@ -68,6 +72,12 @@ DATA = ROOT.parent / "shared" / "data"
 MPEG7 = ["horse-1", "deer-1", "elephant-1"]
 SYNTHETIC = [512, 1024, 2048, 4096]
 QUICK_SYNTHETIC = [512, 1024]
+# The 512^2 synthetic shape tiled k x k: the same boundary per pixel at every
+# size (the scaled shape has boundary proportional to its side, so its small
+# sizes carry more boundary per pixel). Ours only, for the flatness of ns/px.
+TILED = [1024, 2048, 4096]
+QUICK_TILED = [1024]
+TILE = 512
 BIG = 1 << 22  # above this many pixels the peers run at most 3 repeats
 
 # Targets.
@@ -182,7 +192,7 @@ def fmt(x, digits=1):
     return "-" if x is None else f"{x:.{digits}f}"
 
 
-def report(rows, synthetic_rows, header):
+def report(rows, synthetic_rows, tiled_rows, header):
     lines = list(header)
     lines.append("")
     lines.append("## Satinflow vs peers (single thread, median times in ms)")
@@ -198,6 +208,8 @@ def report(rows, synthetic_rows, header):
         tally[name] = (met + bool(ok), total + 1)
 
     for r in rows:
+        if "scipy_ft_ms" not in r:
+            continue  # a tiled input: ours only
         o = r["ours"]
         px = o["pixels"]
         ft, sk = o["feature_transform_ms"], o["skeleton_ms"]
@@ -223,18 +235,21 @@ def report(rows, synthetic_rows, header):
     lines.append("")
     lines.append("## Flatness of ns/pixel over the synthetic sizes (max/min, target <= 1.5)")
     lines.append("")
-    if len(synthetic_rows) >= 2:
+    series = (("", "the shape scaled", synthetic_rows),
+              (", tiled", f"the {TILE}^2 shape tiled, the same boundary per pixel at every size", tiled_rows))
+    for suffix, what, series_rows in series:
+        if len(series_rows) < 2:
+            lines.append(f"- {what}: fewer than two sizes, not measured")
+            continue
         for key, label in (("skeleton_ns_per_pixel", "whole skeleton"),
                            ("feature_transform_ns_per_pixel", "feature transform")):
-            vals = [r["ours"][key] for r in synthetic_rows]
+            vals = [r["ours"][key] for r in series_rows]
             ratio = max(vals) / min(vals)
-            count(f"flatness {label} <= 1.5", ratio <= FLATNESS_MAX)
-            per = ", ".join(f"{r['name']}: {r['ours'][key]:.1f}" for r in synthetic_rows)
-            lines.append(f"- {label}: max/min = {ratio:.2f} {mark(ratio <= FLATNESS_MAX)} ({per} ns/px)")
-    else:
-        lines.append("- fewer than two synthetic sizes: not measured")
-
+            count(f"flatness {label}{suffix} <= 1.5", ratio <= FLATNESS_MAX)
+            per = ", ".join(f"{r['name']}: {r['ours'][key]:.1f}" for r in series_rows)
+            lines.append(f"- {label}, {what}: max/min = {ratio:.2f} {mark(ratio <= FLATNESS_MAX)} ({per} ns/px)")
     lines.append("")
+
     lines.append("## Our stages (median ms over the repeats, summed over the shapes)")
     lines.append("")
     stages = ["mask_ms", "components_ms", "contour_ms", "feature_transform_ms", "medial_axis_ms",
@@ -298,6 +313,14 @@ def main():
         if not args.quick:
             inputs += [(f"mpeg7/{n}", DATA / "mpeg7" / f"{n}.png") for n in MPEG7]
         inputs += [(Path(p).stem, Path(p)) for p in written]
+        tile_path = next((Path(p) for p in written if Path(p).stem == f"synthetic-{TILE}"), None)
+        tiled = []  # ours only
+        if tile_path is not None:
+            tile = cv2.imread(str(tile_path), cv2.IMREAD_UNCHANGED)
+            for n in (QUICK_TILED if args.quick else TILED):
+                out = Path(tmp) / f"tiled-{n}.png"
+                cv2.imwrite(str(out), np.tile(tile, (n // TILE, n // TILE) + (1,) * (tile.ndim - 2)))
+                tiled.append((out.stem, out))
 
         # Warm the allocator up once before anything is timed: otherwise the
         # first input pays for glibc's mmap threshold adapting to the peers'
@@ -327,6 +350,11 @@ def main():
                 row.update(time_peers(mask, repeat))
                 row["ours"] = run_ours(exe, path, repeat)
                 rows.append(row)
+            for name, path in tiled:
+                print(f"round {k + 1}/{args.rounds}: {name} (ours only) ...", file=sys.stderr, flush=True)
+                row = {"name": name, "mask_pixels": int(load_mask(path).sum())}
+                row["ours"] = run_ours(exe, path, repeat)
+                rows.append(row)
             rounds.append(rows)
         rows = median_rows(rounds)
         load1 = os.getloadavg()
@@ -345,7 +373,8 @@ def main():
         "over the shape crops); our skeleton = the whole single-threaded skeletonize_image "
         "(everything but PNG decoding); peers run on the whole image",
     ]
-    text = report(rows, [r for r in rows if r["name"].startswith("synthetic-")], header)
+    text = report(rows, [r for r in rows if r["name"].startswith("synthetic-")],
+                  [r for r in rows if r["name"] == f"synthetic-{TILE}" or r["name"].startswith("tiled-")], header)
     print(text)
     if args.out:
         Path(args.out).write_text(text)
