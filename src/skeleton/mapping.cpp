@@ -14,9 +14,6 @@ namespace satinflow {
 
 namespace {
 
-// Fibonacci hashing of a crop index into a table of 2^bits slots.
-size_t slot_of(int32_t index, int bits) { return size_t((uint32_t(index) * 2654435769u) >> (32 - bits)); }
-
 // Square roots lane by lane (correctly rounded, as std::sqrt).
 Quad sqrt4(Quad v) {
 #if defined(__AVX__)
@@ -72,25 +69,9 @@ void weigh_candidates(const ShapeSkeleton& shape, int lx, int ly, const RowDivid
 
 }  // namespace
 
-BoundaryParameters::BoundaryParameters(std::vector<BoundaryEntry> entries) {
-    // An open-addressing hash table at most two thirds full; entries are
-    // written in order, so a pixel traced twice ends with its last one.
-    bits_ = 1;
-    while ((size_t(1) << bits_) < entries.size() + entries.size() / 2 && bits_ < 31) ++bits_;
-    slots_.assign(size_t(1) << bits_, BoundaryEntry{});
-    const size_t mask = slots_.size() - 1;
-    for (auto& e : entries) {
-        size_t k = slot_of(e.index, bits_);
-        while (slots_[k].index >= 0 && slots_[k].index != e.index) k = (k + 1) & mask;
-        slots_[k] = e;
-    }
-    std::vector<BoundaryEntry>().swap(entries);  // not kept through the mapping
-}
-
-const BoundaryEntry& BoundaryParameters::at(int32_t index) const {
-    const size_t mask = slots_.size() - 1;
-    for (size_t k = slot_of(index, bits_);; k = (k + 1) & mask)
-        if (slots_[k].index == index || slots_[k].index < 0) return slots_[k];  // an empty slot reads as no entry
+BoundaryParameters::BoundaryParameters(std::vector<BoundaryEntry> entries, size_t crop_pixels)
+    : entries_(std::move(entries)), entry_of_(crop_pixels, -1) {
+    for (size_t k = 0; k < entries_.size(); ++k) entry_of_[size_t(entries_[k].index)] = int32_t(k);
 }
 
 void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {

@@ -20,21 +20,27 @@ struct BoundaryEntry {
     double q = 0.0;
 };
 
-// The curve ID and parameter q of every traced boundary pixel, by crop index
-// (a hash table: boundary pixels are few next to the crop's; the three
-// fields of an entry share one slot, so a lookup touches one cache line).
+// The curve ID and parameter q of every traced boundary pixel, by crop index:
+// a crop-sized array of entry numbers, the entries in contour order. The
+// mapping looks up the feature points of neighbouring skeleton pixels, which
+// are neighbouring boundary pixels: their numbers share cache lines, and so
+// do their entries (a hash table would scatter them).
 class BoundaryParameters {
 public:
-    // Takes entries (crop index >= 0) in contour order; a pixel traced twice
-    // keeps its last entry, as the curve ID array does.
-    explicit BoundaryParameters(std::vector<BoundaryEntry> entries);
-    // The entry of a crop index; one with curve -1 and q 0 for an index
-    // without one.
-    const BoundaryEntry& at(int32_t index) const;
+    // Takes entries (0 <= crop index < crop_pixels) in contour order; a pixel
+    // traced twice keeps its last entry, as the curve ID array does.
+    BoundaryParameters(std::vector<BoundaryEntry> entries, size_t crop_pixels);
+    // The entry of a crop index (0 <= index < crop_pixels); one with curve -1
+    // and q 0 for an index without one.
+    const BoundaryEntry& at(int32_t index) const {
+        const int32_t k = entry_of_[size_t(index)];
+        return k >= 0 ? entries_[size_t(k)] : none_;
+    }
 
 private:
-    std::vector<BoundaryEntry> slots_;  // index -1: empty
-    int bits_ = 1;                      // 2^bits_ slots
+    std::vector<BoundaryEntry> entries_;
+    std::vector<int32_t> entry_of_;  // per crop pixel: its entry, -1 for none
+    BoundaryEntry none_;
 };
 
 // Needs shape.feature, curves, boundary_curves and contours; fills

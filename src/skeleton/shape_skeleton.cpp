@@ -245,7 +245,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     s.times.vectorization_ms = clock.lap();
 
     // 8. Boundary-skeleton mapping.
-    if (o.mapping) build_mapping(s, BoundaryParameters(std::move(q_entries)));
+    if (o.mapping) build_mapping(s, BoundaryParameters(std::move(q_entries), npix));
     s.times.mapping_ms = clock.lap();
     return s;
 }
