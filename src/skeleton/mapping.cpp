@@ -69,8 +69,8 @@ void weigh_candidates(const ShapeSkeleton& shape, int lx, int ly, const RowDivid
 
 }  // namespace
 
-BoundaryParameters::BoundaryParameters(std::vector<BoundaryEntry> entries, size_t crop_pixels)
-    : entries_(std::move(entries)), entry_of_(crop_pixels, -1) {
+BoundaryParameters::BoundaryParameters(std::vector<BoundaryEntry> entries, std::vector<int32_t> minus_one_elsewhere)
+    : entries_(std::move(entries)), entry_of_(std::move(minus_one_elsewhere)) {
     for (size_t k = 0; k < entries_.size(); ++k) entry_of_[size_t(entries_[k].index)] = int32_t(k);
 }
 

@@ -27,9 +27,12 @@ struct BoundaryEntry {
 // do their entries (a hash table would scatter them).
 class BoundaryParameters {
 public:
-    // Takes entries (0 <= crop index < crop_pixels) in contour order; a pixel
-    // traced twice keeps its last entry, as the curve ID array does.
-    BoundaryParameters(std::vector<BoundaryEntry> entries, size_t crop_pixels);
+    // Takes entries in contour order and a crop-sized array that is -1 at
+    // every crop index without an entry (the curve ID array, whose traced
+    // pixels are then overwritten with their entry numbers: no crop-sized
+    // fill); a pixel traced twice keeps its last entry, as the curve ID
+    // array does.
+    BoundaryParameters(std::vector<BoundaryEntry> entries, std::vector<int32_t> minus_one_elsewhere);
     // The entry of a crop index (0 <= index < crop_pixels); one with curve -1
     // and q 0 for an index without one.
     const BoundaryEntry& at(int32_t index) const {

@@ -214,7 +214,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
 
     // 3. Integer medial axis with the boundary-ID rule.
     Mask ima = integer_medial_axis(crop, s.feature, curve_of);
-    std::vector<int32_t>().swap(curve_of);  // the mapping finds curve IDs in q_entries' table
+    if (!o.mapping) std::vector<int32_t>().swap(curve_of);  // else the mapping's index into q_entries
     append_pixels(ima, origin, s.medial_axis);
     s.times.medial_axis_ms = clock.lap();
 
@@ -245,7 +245,7 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     s.times.vectorization_ms = clock.lap();
 
     // 8. Boundary-skeleton mapping.
-    if (o.mapping) build_mapping(s, BoundaryParameters(std::move(q_entries), npix));
+    if (o.mapping) build_mapping(s, BoundaryParameters(std::move(q_entries), std::move(curve_of)));
     s.times.mapping_ms = clock.lap();
     return s;
 }
