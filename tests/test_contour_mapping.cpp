@@ -13,6 +13,7 @@
 #include "satinflow/pipeline.hpp"
 #include "satinflow/query.hpp"
 #include "skeleton/feature_transform.hpp"
+#include "skeleton/mapping.hpp"
 #include "skeleton/pruning.hpp"
 #include "skeleton/reconstruction.hpp"
 #include "skeleton/skeleton_graph.hpp"
@@ -205,6 +206,34 @@ TEST(Mapping, FeaturePointsLieOnTheirSidesAndCurves) {
             EXPECT_LE(bm.q_min, bm.q_max);
         }
     EXPECT_EQ(from_boundary, sides);
+}
+
+// The boundary parameters' lookup against a scan of the entries: the last
+// entry of a crop index wins (a pixel traced twice), an index without one
+// reads as curve -1, q 0.
+TEST(Mapping, BoundaryParametersAreTheLastEntryOfEachPixel) {
+    std::mt19937 rng(5);
+    const size_t crop = 400;
+    for (int round = 0; round < 50; ++round) {
+        std::vector<BoundaryEntry> entries;
+        std::vector<int32_t> curve_of(crop, -1);
+        const int count = int(rng() % 120);
+        for (int k = 0; k < count; ++k) {
+            const int32_t index = int32_t(rng() % crop);
+            entries.push_back({index, int32_t(rng() % 9), double(rng() % 1000) / 1000.0});
+            curve_of[size_t(index)] = entries.back().curve;  // as the contour step leaves it
+        }
+        const std::vector<BoundaryEntry> copy = entries;
+        const BoundaryParameters traced(std::move(entries), std::move(curve_of));
+        for (int32_t i = 0; i < int32_t(crop); ++i) {
+            BoundaryEntry want;
+            for (const auto& e : copy)
+                if (e.index == i) want = e;
+            const BoundaryEntry& got = traced.at(i);
+            EXPECT_EQ(got.curve, want.curve) << "round " << round << " index " << i;
+            EXPECT_EQ(got.q, want.q) << "round " << round << " index " << i;
+        }
+    }
 }
 
 TEST(Mapping, EachSideGetsItsMostPerpendicularCandidate) {
