@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include "raster/runs.hpp"
 
@@ -95,7 +96,9 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
 
     // Junctions: 8-connected clusters of branch pixels, plus the non-end
     // pixels all of whose neighbours lie in one cluster.
-    std::vector<int> stack, members;
+    // Every node's pixels also by slot, ascending, node after node
+    // (node_first[id] is where a node's begin, by its id before sorting).
+    std::vector<int> stack, members, node_slots, node_first;
     for (int i = 0; i < n_pixels; ++i) {
         if (degree_slot[i] < 3 || node_slot[i] >= 0) continue;
         SkeletonNode n;
@@ -128,6 +131,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         }
         std::sort(members.begin(), members.end());  // slots sort as raster order
         for (int j : members) n.pixels.push_back(where[j]);
+        node_first.push_back(int(node_slots.size()));
+        node_slots.insert(node_slots.end(), members.begin(), members.end());
         g.nodes.push_back(std::move(n));
     }
     for (int i = 0; i < n_pixels; ++i) {
@@ -137,6 +142,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         n.kind = NodeKind::end;
         n.pixels.push_back(where[i]);
         node_slot[i] = n.id;
+        node_first.push_back(int(node_slots.size()));
+        node_slots.push_back(i);
         g.nodes.push_back(std::move(n));
     }
     for (auto& n : g.nodes) {
@@ -144,12 +151,14 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         for (auto& p : n.pixels) c += p.vec();
         n.position = c / double(n.pixels.size());
     }
-    // Keep the nodes in raster order of their first pixel, whatever their kind.
+    // Keep the nodes in raster order of their first pixel, whatever their
+    // kind (the order of their first slots).
+    std::vector<int> order(g.nodes.size());
     {
-        std::vector<int> order(g.nodes.size());
-        for (size_t k = 0; k < order.size(); ++k) order[k] = int(k);
-        auto key = [&](int k) { return g.nodes[k].pixels[0].y * w + g.nodes[k].pixels[0].x; };
-        std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+        std::vector<std::pair<int, int>> keyed(g.nodes.size());
+        for (size_t k = 0; k < keyed.size(); ++k) keyed[k] = {node_slots[size_t(node_first[k])], int(k)};
+        std::sort(keyed.begin(), keyed.end());
+        for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
         std::vector<int> new_id(order.size());
         std::vector<SkeletonNode> sorted;
         sorted.reserve(order.size());
@@ -180,9 +189,10 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     std::vector<Pixel> walk;  // the chain being walked
     for (auto& node : g.nodes) {
         const int from = node.id;
+        const int* slots = node_slots.data() + node_first[size_t(order[size_t(from)])];
         for (size_t np = 0; np < node.pixels.size(); ++np) {
             const Pixel a_pixel = node.pixels[np];
-            const int a = int(std::lower_bound(pixels.begin(), pixels.end(), a_pixel.y * w + a_pixel.x) - pixels.begin());
+            const int a = slots[np];
             starts.clear();
             for_neighbours(a, [&](int q) { if (node_slot[q] != from) starts.push_back(q); });
             for (int q : starts) {
