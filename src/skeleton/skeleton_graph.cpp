@@ -18,10 +18,11 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     std::vector<int> pixels;   // per slot: the raster index
     std::vector<Pixel> where;  // per slot: the coordinates
     if (only_removed && workspace && ws.has_pixels) {
-        for (const int32_t i : ws.pixels) {
+        for (size_t k = 0; k < ws.pixels.size(); ++k) {
+            const int32_t i = ws.pixels[k];
             if (!s.data[size_t(i)]) continue;
             pixels.push_back(i);
-            where.push_back({i % w, i / w});
+            where.push_back(ws.where[k]);
         }
     } else {
         for (int y = 0; y < h; ++y) {
@@ -168,8 +169,10 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             sorted.back().id = int(k);
         }
         g.nodes = std::move(sorted);
-        for (int& v : node_slot)
-            if (v >= 0) v = new_id[v];
+        for (size_t k = 0; k < new_id.size(); ++k) {
+            const size_t end = k + 1 < node_first.size() ? size_t(node_first[k + 1]) : node_slots.size();
+            for (size_t m = size_t(node_first[k]); m < end; ++m) node_slot[size_t(node_slots[m])] = new_id[k];
+        }
     }
 
     // Chains from every node, each walked once.
@@ -245,6 +248,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         add_chain(std::vector<Pixel>(loop), -1, -1);
     }
     ws.pixels.assign(pixels.begin(), pixels.end());
+    ws.where = std::move(where);
     ws.has_pixels = true;
     return g;
 }

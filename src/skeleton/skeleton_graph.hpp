@@ -22,6 +22,7 @@ struct SkeletonGraph {
 // last graph's pixels instead of the whole raster.
 struct GraphWorkspace {
     std::vector<int32_t> pixels;  // the last graph's pixels (raster indices, in raster order)
+    std::vector<Pixel> where;     // and their coordinates
     bool has_pixels = false;      // whether a graph was built with this workspace
 };
 
