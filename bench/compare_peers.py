@@ -320,7 +320,7 @@ def main():
             for n in (QUICK_TILED if args.quick else TILED):
                 out = Path(tmp) / f"tiled-{n}.png"
                 cv2.imwrite(str(out), np.tile(tile, (n // TILE, n // TILE) + (1,) * (tile.ndim - 2)))
-                tiled.append((out.stem, out))
+                tiled.append((out.stem, out, int(load_mask(out).sum())))
 
         # Warm the allocator up once before anything is timed: otherwise the
         # first input pays for glibc's mmap threshold adapting to the peers'
@@ -350,9 +350,9 @@ def main():
                 row.update(time_peers(mask, repeat))
                 row["ours"] = run_ours(exe, path, repeat)
                 rows.append(row)
-            for name, path in tiled:
+            for name, path, mask_pixels in tiled:
                 print(f"round {k + 1}/{args.rounds}: {name} (ours only) ...", file=sys.stderr, flush=True)
-                row = {"name": name, "mask_pixels": int(load_mask(path).sum())}
+                row = {"name": name, "mask_pixels": mask_pixels}
                 row["ours"] = run_ours(exe, path, repeat)
                 rows.append(row)
             rounds.append(rows)

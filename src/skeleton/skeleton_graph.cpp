@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <span>
 #include <utility>
 
 #include "raster/runs.hpp"
@@ -15,8 +16,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     // that order); per-pixel data is kept in arrays of their size.
     GraphWorkspace local;
     GraphWorkspace& ws = workspace ? *workspace : local;
-    std::vector<int> pixels;   // per slot: the raster index
-    std::vector<Pixel> where;  // per slot: the coordinates
+    std::vector<int32_t> pixels;  // per slot: the raster index
+    std::vector<Pixel> where;     // per slot: the coordinates
     if (only_removed && workspace && ws.has_pixels) {
         for (size_t k = 0; k < ws.pixels.size(); ++k) {
             const int32_t i = ws.pixels[k];
@@ -160,20 +161,21 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         for (size_t k = 0; k < keyed.size(); ++k) keyed[k] = {node_slots[size_t(node_first[k])], int(k)};
         std::sort(keyed.begin(), keyed.end());
         for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
-        std::vector<int> new_id(order.size());
         std::vector<SkeletonNode> sorted;
         sorted.reserve(order.size());
         for (size_t k = 0; k < order.size(); ++k) {
-            new_id[order[k]] = int(k);
             sorted.push_back(std::move(g.nodes[order[k]]));
             sorted.back().id = int(k);
         }
         g.nodes = std::move(sorted);
-        for (size_t k = 0; k < new_id.size(); ++k) {
-            const size_t end = k + 1 < node_first.size() ? size_t(node_first[k + 1]) : node_slots.size();
-            for (size_t m = size_t(node_first[k]); m < end; ++m) node_slot[size_t(node_slots[m])] = new_id[k];
-        }
     }
+    // A node's pixels by slot, in the order of its pixels (by its sorted id).
+    auto slots_of = [&](int id) {
+        return std::span<const int>(node_slots.data() + node_first[size_t(order[size_t(id)])],
+                                    g.nodes[size_t(id)].pixels.size());
+    };
+    for (int id = 0; id < int(g.nodes.size()); ++id)
+        for (const int slot : slots_of(id)) node_slot[size_t(slot)] = id;
 
     // Chains from every node, each walked once.
     auto add_chain = [&](std::vector<Pixel>&& chain_pixels, int from, int to) {
@@ -192,7 +194,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     std::vector<Pixel> walk;  // the chain being walked
     for (auto& node : g.nodes) {
         const int from = node.id;
-        const int* slots = node_slots.data() + node_first[size_t(order[size_t(from)])];
+        const std::span<const int> slots = slots_of(from);
         for (size_t np = 0; np < node.pixels.size(); ++np) {
             const Pixel a_pixel = node.pixels[np];
             const int a = slots[np];
@@ -247,7 +249,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         }
         add_chain(std::vector<Pixel>(loop), -1, -1);
     }
-    ws.pixels.assign(pixels.begin(), pixels.end());
+    ws.pixels = std::move(pixels);
     ws.where = std::move(where);
     ws.has_pixels = true;
     return g;
