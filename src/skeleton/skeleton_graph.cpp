@@ -9,86 +9,135 @@
 
 namespace satinflow {
 
-SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, bool only_removed) {
+namespace {
+
+// The skeleton's pixels in raster order, known by their slot (their rank in
+// that order), and per slot the slots of its skeleton neighbours in
+// direction order (-1 where there is none), so that walks never go back to
+// the raster. The directions, counterclockwise from east (y down): E, NE, N,
+// NW, W, SW, S, SE. They are found by merging each row's pixels with those
+// of the rows above and below (all sorted by column), without a raster-sized
+// index.
+void scan_pixels(const Mask& s, GraphWorkspace& ws) {
     const int w = s.width, h = s.height;
-    SkeletonGraph g;
-    // Skeleton pixels in raster order, known by their slot (their rank in
-    // that order); per-pixel data is kept in arrays of their size.
-    GraphWorkspace local;
-    GraphWorkspace& ws = workspace ? *workspace : local;
-    std::vector<int32_t> pixels;  // per slot: the raster index
-    std::vector<Pixel> where;     // per slot: the coordinates
-    if (only_removed && workspace && ws.has_pixels) {
-        for (size_t k = 0; k < ws.pixels.size(); ++k) {
-            const int32_t i = ws.pixels[k];
-            if (!s.data[size_t(i)]) continue;
-            pixels.push_back(i);
-            where.push_back(ws.where[k]);
+    ws.pixels.clear();
+    ws.where.clear();
+    for (int y = 0; y < h; ++y) {
+        const uint8_t* row = s.data.data() + size_t(y) * w;
+        for_each_set_pixel(row, w, [&](int x) {
+            ws.pixels.push_back(y * w + x);
+            ws.where.push_back({x, y});
+        });
+    }
+    const int n_pixels = int(ws.pixels.size());
+    const std::vector<Pixel>& where = ws.where;
+    ws.neighbours.resize(size_t(n_pixels));
+    ws.two.resize(size_t(n_pixels));
+    ws.degree.resize(size_t(n_pixels));
+    ws.alive.assign(size_t(n_pixels), 1);
+    // Row by row: the row's slots [row_first, row_end), the row above's (the
+    // last row, when it is y - 1) and the row below's; in each of those a
+    // cursor at the first pixel not left of x - 1.
+    int prev_first = 0, prev_end = 0, prev_y = -2;
+    for (int row_first = 0; row_first < n_pixels;) {
+        const int y = where[row_first].y;
+        int row_end = row_first;
+        while (row_end < n_pixels && where[row_end].y == y) ++row_end;
+        int below_end = row_end;
+        while (below_end < n_pixels && where[below_end].y == y + 1) ++below_end;
+        const int above_end = prev_y == y - 1 ? prev_end : prev_first;
+        int up = prev_first, down = row_end;
+        for (int k = row_first; k < row_end; ++k) {
+            const int x = where[k].x;
+            auto& nb = ws.neighbours[k];
+            auto& first_two = ws.two[k];
+            nb.fill(-1);
+            first_two = {-1, -1};
+            // (Counted as they are found: reading nb back right after
+            // these narrow stores would wait for them.)
+            int count = 0;
+            // The same row: the slots just before and after (E 0, W 4).
+            auto found = [&](size_t d, int q) {
+                nb[d] = q;
+                if (count < 2) first_two[size_t(count)] = q;
+                ++count;
+            };
+            if (k + 1 < row_end && where[k + 1].x == x + 1) found(0, k + 1);
+            if (k > row_first && where[k - 1].x == x - 1) found(4, k - 1);
+            // The row above (NE 1, N 2, NW 3) and below (SW 5, S 6, SE 7).
+            while (up < above_end && where[up].x < x - 1) ++up;
+            for (int q = up; q < above_end && where[q].x <= x + 1; ++q) found(size_t(2 - (where[q].x - x)), q);
+            while (down < below_end && where[down].x < x - 1) ++down;
+            for (int q = down; q < below_end && where[q].x <= x + 1; ++q) found(size_t(6 + (where[q].x - x)), q);
+            ws.degree[k] = uint8_t(count);
         }
-    } else {
-        for (int y = 0; y < h; ++y) {
-            const uint8_t* row = s.data.data() + size_t(y) * w;
-            for_each_set_pixel(row, w, [&](int x) {
-                pixels.push_back(y * w + x);
-                where.push_back({x, y});
-            });
+        prev_first = row_first;
+        prev_end = row_end;
+        prev_y = y;
+        row_first = row_end;
+    }
+}
+
+// After pixels were only removed: the slots of the last scan stay, those
+// whose pixel is gone are no longer alive, and their neighbours forget them.
+// (Slots keep the raster order, gaps and all, so the graph built from them
+// is the one a new scan would give.)
+void drop_removed(const Mask& s, GraphWorkspace& ws) {
+    const int n_pixels = int(ws.pixels.size());
+    std::vector<int>& gone = ws.gone;
+    gone.clear();
+    for (int k = 0; k < n_pixels; ++k) {
+        if (ws.alive[size_t(k)] && !s.data[size_t(ws.pixels[size_t(k)])]) {
+            ws.alive[size_t(k)] = 0;
+            gone.push_back(k);
         }
     }
-    const int n_pixels = int(pixels.size());
-    // Per slot, the slots of its skeleton neighbours in direction order
-    // (-1 where there is none), so that walks never go back to the raster.
-    // The directions, counterclockwise from east (y down): E, NE, N, NW, W,
-    // SW, S, SE.
-    // They are found by merging each row's pixels with those of the rows
-    // above and below (all sorted by column), without a raster-sized index.
-    std::vector<std::array<int32_t, 8>> neighbours(pixels.size());
-    // ... and the first two found, in any order: a pixel that is no node
-    // has exactly two, which is all a walk through it needs.
-    std::vector<std::array<int32_t, 2>> two(pixels.size());
-    std::vector<int> node_slot(pixels.size(), -1);
-    std::vector<uint8_t> degree_slot(pixels.size(), 0), visited_slot(pixels.size(), 0);
-    {
-        // Row by row: the row's slots [row_first, row_end), the row above's
-        // (the last row, when it is y - 1) and the row below's; in each of
-        // those a cursor at the first pixel not left of x - 1.
-        int prev_first = 0, prev_end = 0, prev_y = -2;
-        for (int row_first = 0; row_first < n_pixels;) {
-            const int y = where[row_first].y;
-            int row_end = row_first;
-            while (row_end < n_pixels && where[row_end].y == y) ++row_end;
-            int below_end = row_end;
-            while (below_end < n_pixels && where[below_end].y == y + 1) ++below_end;
-            const int above_end = prev_y == y - 1 ? prev_end : prev_first;
-            int up = prev_first, down = row_end;
-            for (int k = row_first; k < row_end; ++k) {
-                const int x = where[k].x;
-                auto& nb = neighbours[k];
-                auto& first_two = two[k];
-                nb.fill(-1);
-                first_two = {-1, -1};
-                // (Counted as they are found: reading nb back right after
-                // these narrow stores would wait for them.)
-                int count = 0;
-                // The same row: the slots just before and after (E 0, W 4).
-                auto found = [&](size_t d, int q) {
-                    nb[d] = q;
-                    if (count < 2) first_two[size_t(count)] = q;
-                    ++count;
-                };
-                if (k + 1 < row_end && where[k + 1].x == x + 1) found(0, k + 1);
-                if (k > row_first && where[k - 1].x == x - 1) found(4, k - 1);
-                // The row above (NE 1, N 2, NW 3) and below (SW 5, S 6, SE 7).
-                while (up < above_end && where[up].x < x - 1) ++up;
-                for (int q = up; q < above_end && where[q].x <= x + 1; ++q) found(size_t(2 - (where[q].x - x)), q);
-                while (down < below_end && where[down].x < x - 1) ++down;
-                for (int q = down; q < below_end && where[q].x <= x + 1; ++q) found(size_t(6 + (where[q].x - x)), q);
-                degree_slot[k] = uint8_t(count);
-            }
-            prev_first = row_first;
-            prev_end = row_end;
-            prev_y = y;
-            row_first = row_end;
+    std::vector<int>& changed = ws.changed;
+    changed.clear();
+    for (const int k : gone) {
+        for (int d = 0; d < 8; ++d) {
+            const int32_t q = ws.neighbours[size_t(k)][size_t(d)];
+            if (q < 0) continue;
+            ws.neighbours[size_t(q)][size_t((d + 4) % 8)] = -1;
+            --ws.degree[size_t(q)];
+            changed.push_back(q);
         }
+    }
+    for (const int k : gone) ws.degree[size_t(k)] = 0;
+    // The first two neighbours again where they changed (in direction
+    // order: their order does not matter, as only a pixel with exactly two
+    // is walked through).
+    for (const int q : changed) {
+        std::array<int32_t, 2> first_two = {-1, -1};
+        int count = 0;
+        for (const int32_t r : ws.neighbours[size_t(q)])
+            if (r >= 0 && count < 2) first_two[size_t(count++)] = r;
+        ws.two[size_t(q)] = first_two;
+    }
+}
+
+}  // namespace
+
+SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, bool only_removed) {
+    SkeletonGraph g;
+    GraphWorkspace local;
+    GraphWorkspace& ws = workspace ? *workspace : local;
+    if (only_removed && workspace && ws.has_pixels) drop_removed(s, ws);
+    else scan_pixels(s, ws);
+    ws.has_pixels = true;
+    const int n_pixels = int(ws.pixels.size());
+    const std::vector<Pixel>& where = ws.where;
+    const std::vector<std::array<int32_t, 8>>& neighbours = ws.neighbours;
+    const std::vector<std::array<int32_t, 2>>& two = ws.two;
+    const std::vector<uint8_t>& degree_slot = ws.degree;
+    // Per slot: its node (-1 for none; -2 for a slot whose pixel is gone)
+    // and whether a walk has passed it (a gone one counts as passed).
+    std::vector<int> node_slot(size_t(n_pixels), -1);
+    std::vector<uint8_t> visited_slot(size_t(n_pixels), 0);
+    for (int k = 0; k < n_pixels; ++k) {
+        if (ws.alive[size_t(k)]) continue;
+        node_slot[size_t(k)] = -2;
+        visited_slot[size_t(k)] = 1;
     }
     // Calls f(q) for the neighbours q of slot k, in direction order.
     auto for_neighbours = [&](int k, auto&& f) {
@@ -102,7 +151,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     // (node_first[id] is where a node's begin, by its id before sorting).
     std::vector<int> stack, members, node_slots, node_first;
     for (int i = 0; i < n_pixels; ++i) {
-        if (degree_slot[i] < 3 || node_slot[i] >= 0) continue;
+        if (degree_slot[i] < 3 || node_slot[i] != -1) continue;
         SkeletonNode n;
         n.id = int(g.nodes.size());
         n.kind = NodeKind::branch;
@@ -138,7 +187,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         g.nodes.push_back(std::move(n));
     }
     for (int i = 0; i < n_pixels; ++i) {
-        if (degree_slot[i] > 1 || node_slot[i] >= 0) continue;
+        if (degree_slot[i] > 1 || node_slot[i] != -1) continue;
         SkeletonNode n;
         n.id = int(g.nodes.size());
         n.kind = NodeKind::end;
@@ -249,9 +298,6 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         }
         add_chain(std::vector<Pixel>(loop), -1, -1);
     }
-    ws.pixels = std::move(pixels);
-    ws.where = std::move(where);
-    ws.has_pixels = true;
     return g;
 }
 

@@ -3,6 +3,7 @@
 // pixel chains between them and pure loops. Positions are crop pixels.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -18,12 +19,21 @@ struct SkeletonGraph {
 };
 
 // What one build leaves for the next builds of the same shape (the pruning
-// sweeps and the final graph): a rebuild after removals looks only at the
-// last graph's pixels instead of the whole raster.
+// sweeps and the final graph): a rebuild after removals keeps the last
+// build's slots and neighbours, and only drops the pixels that are gone,
+// instead of scanning the raster again.
 struct GraphWorkspace {
-    std::vector<int32_t> pixels;  // the last graph's pixels (raster indices, in raster order)
-    std::vector<Pixel> where;     // and their coordinates
-    bool has_pixels = false;      // whether a graph was built with this workspace
+    std::vector<int32_t> pixels;  // per slot: the raster index (slots in raster order)
+    std::vector<Pixel> where;     // and the coordinates
+    // Per slot: the slots of its neighbours in direction order (E, NE, N,
+    // NW, W, SW, S, SE; -1 for none), two of them (-1 for fewer), their
+    // number, and whether its pixel is still set.
+    std::vector<std::array<int32_t, 8>> neighbours;
+    std::vector<std::array<int32_t, 2>> two;
+    std::vector<uint8_t> degree;
+    std::vector<uint8_t> alive;
+    std::vector<int> gone, changed;  // a rebuild's scratch
+    bool has_pixels = false;         // whether a graph was built with this workspace
 };
 
 // `skeleton` must be thin (as made by thin_skeleton). An isolated pixel is an
