@@ -145,6 +145,9 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             if (q >= 0) f(q);
     };
 
+    // (Room for about as many nodes and chains as the last build had.)
+    g.nodes.reserve(ws.last_nodes);
+    g.chains.reserve(ws.last_chains);
     // Junctions: 8-connected clusters of branch pixels, plus the non-end
     // pixels all of whose neighbours lie in one cluster.
     // Every node's pixels also by slot, ascending, node after node
@@ -155,6 +158,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         SkeletonNode n;
         n.id = int(g.nodes.size());
         n.kind = NodeKind::branch;
+        n.chains.reserve(4);
         stack.assign(1, i);
         node_slot[i] = n.id;
         members.clear();
@@ -191,6 +195,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         SkeletonNode n;
         n.id = int(g.nodes.size());
         n.kind = NodeKind::end;
+        n.chains.reserve(1);
         n.pixels.push_back(where[i]);
         node_slot[i] = n.id;
         node_first.push_back(int(node_slots.size()));
@@ -298,6 +303,8 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
         }
         add_chain(std::vector<Pixel>(loop), -1, -1);
     }
+    ws.last_nodes = g.nodes.size();
+    ws.last_chains = g.chains.size();
     return g;
 }
 

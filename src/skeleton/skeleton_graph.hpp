@@ -33,6 +33,7 @@ struct GraphWorkspace {
     std::vector<uint8_t> degree;
     std::vector<uint8_t> alive;
     std::vector<int> gone, changed;  // a rebuild's scratch
+    size_t last_nodes = 0, last_chains = 0;  // the last graph's size
     bool has_pixels = false;         // whether a graph was built with this workspace
 };
 
