@@ -430,6 +430,34 @@ TEST(NearestPoint, NewtonFromAFittedGuessIsExact) {
     }
 }
 
+TEST(NearestPoint, NewtonOnTheFartherOfTwoMinimaIsNotTaken) {
+    // A U-shaped curve and points inside it, where |C(t) - q| has a local
+    // minimum on each arm; Newton's method started on the farther arm finds
+    // that one, which the minimum certificate must refuse (the full search
+    // then finds the nearer arm). Starts on either arm, at either end, and
+    // in between; the points to both sides of the axis and on it.
+    const Bezier u{{Vec2{0, 0}, Vec2{0, 12}, Vec2{10, 12}, Vec2{10, 0}}};
+    int farther_starts = 0;
+    for (double x = 0.5; x < 10; x += 0.75) {
+        for (double y = 0.5; y < 8; y += 0.75) {
+            const Vec2 q{x, y};
+            const NearestPoint full = nearest_point(u, q);
+            for (double t0 = 0.0; t0 <= 1.0; t0 += 0.05) {
+                const NearestPoint near = nearest_point_near(u, q, t0);
+                EXPECT_NEAR(near.distance2, full.distance2, 1e-9) << "q " << x << "," << y << " t0 " << t0;
+                if ((t0 < 0.5) != (full.t < 0.5)) ++farther_starts;
+            }
+            std::vector<Vec2> qs(21, q);
+            std::vector<double> t0s(21), ts(21);
+            for (int k = 0; k <= 20; ++k) t0s[size_t(k)] = 0.05 * k;
+            nearest_parameters_near(u, qs, t0s, ts);
+            for (int k = 0; k <= 20; ++k)
+                EXPECT_NEAR(norm2(u.eval(ts[size_t(k)]) - q), full.distance2, 1e-9) << "q " << x << "," << y;
+        }
+    }
+    EXPECT_GT(farther_starts, 1000);  // the case is really there
+}
+
 TEST(NearestPoint, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
     // nearest_parameters_near runs points' iterations side by side: every
     // answer must be what nearest_point_near gives for that point alone,

@@ -359,13 +359,81 @@ bool only_root_at(const std::array<double, 6>& coef, double r) {
     return true;
 }
 
+// Whether the polynomial with Bernstein coefficients b (degree 4) stays
+// above m on [0, 1]: when every coefficient is, it does; otherwise the two
+// halves are looked at (up to `depth` times), as their coefficients bound
+// it more tightly.
+bool above(const std::array<double, 5>& b, double m, int depth) {
+    bool all = true;
+    for (double v : b) all = all && v > m;
+    if (all) return true;
+    if (depth == 0 || !(b[0] > m) || !(b[4] > m)) return false;  // (an end at or below m: so is E there)
+    std::array<double, 5> left, right = b;
+    left[0] = b[0];
+    for (int level = 1; level <= 4; ++level) {
+        for (int k = 0; k + level <= 4; ++k) right[size_t(k)] = 0.5 * (right[size_t(k)] + right[size_t(k) + 1]);
+        left[size_t(level)] = right[0];
+    }
+    return above(left, m, depth - 1) && above(right, m, depth - 1);
+}
+
+// Whether r, a stationary point of D(t) = |C(t) - q|^2 (about: found by
+// Newton's method), is where D is least on [0, 1], certified where f may
+// have other roots: dividing D(t) - D(r) by (t - r) twice leaves
+// D(t) - D(r) = (t - r)^2 E(t) + (t - r) D'(r), and when every Bernstein
+// coefficient of E (degree 4) is above a margin m, D(t) - D(r) > 0 wherever
+// |t - r| > |D'(r)| / m, a rounding-sized distance. (The margin is relative
+// to the curve's size, against rounding in the coefficients.)
+bool minimum_at(const Bezier& c, Vec2 q, double r) {
+    // C(t) - q = a0 + a1 t + a2 t^2 + a3 t^3, D(t) = d0 + d1 t + ... + d6 t^6.
+    const Vec2 a0 = c.p[0] - q, a1 = (c.p[1] - c.p[0]) * 3.0, a2 = (c.p[0] - c.p[1] * 2.0 + c.p[2]) * 3.0;
+    const Vec2 a3 = c.p[3] - c.p[0] + (c.p[1] - c.p[2]) * 3.0;
+    const double d[7] = {dot(a0, a0),
+                         2.0 * dot(a0, a1),
+                         2.0 * dot(a0, a2) + dot(a1, a1),
+                         2.0 * (dot(a0, a3) + dot(a1, a2)),
+                         2.0 * dot(a1, a3) + dot(a2, a2),
+                         2.0 * dot(a2, a3),
+                         dot(a3, a3)};
+    double b[6], e[5];  // the quotients, power basis
+    b[5] = d[6];
+    for (int k = 4; k >= 0; --k) b[k] = d[k + 1] + r * b[k + 1];
+    e[4] = b[5];
+    for (int k = 3; k >= 0; --k) e[k] = b[k + 1] + r * e[k + 1];
+    const double margin = 1e-9 * (dot(a1, a1) + dot(a2, a2) + dot(a3, a3));
+    // Bernstein coefficient j of E: the sum over i <= j of C(j, i) / C(4, i) e_i.
+    constexpr double kBinom[5][5] = {{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1}};
+    std::array<double, 5> bern;
+    for (int j = 0; j <= 4; ++j) {
+        double bj = 0.0;
+        for (int i = 0; i <= j; ++i) bj += kBinom[j][i] / kBinom[4][i] * e[i];
+        bern[size_t(j)] = bj;
+    }
+    return above(bern, margin, 3);
+}
+
 // The nearest parameter by Newton's method where f(0) < 0 < f(1) but the
 // coefficients' signs change more than once; the full search where the root
-// found is not certified to be the only one.
+// found is certified neither to be the only one nor to be the minimum.
 double nearest_parameter_certified(const Bezier& c, Vec2 q, const std::array<double, 6>& coef, double t0) {
     if (coef[0] < 0 && coef[5] > 0) {
         const double r = newton_root(c, q, t0);
-        if (only_root_at(coef, r)) return r;
+        if (only_root_at(coef, r) || minimum_at(c, q, r)) return r;
+    } else {
+        // No bracket: Newton's steps from t0 while they go downhill (f' > 0),
+        // to an interior stationary point that may be the minimum.
+        double t = std::clamp(t0, 0.0, 1.0);
+        for (int iter = 0; iter < kNewtonIterations; ++iter) {
+            double f, df;
+            newton_terms(c, q, t, f, df);
+            if (!(df > 0)) break;
+            const double next = std::clamp(t - f / df, 0.0, 1.0);
+            if (std::abs(next - t) < 1e-13) {
+                if (next > 0.0 && next < 1.0 && minimum_at(c, q, next)) return next;
+                break;
+            }
+            t = next;
+        }
     }
     return nearest_point(c, q).t;
 }
@@ -458,8 +526,8 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
     // Points with f(0) < 0 < f(1) go through Newton's method several at a
     // time (independent iterations side by side, one a lane); where the
     // coefficients' signs do not show a single minimum, the root found must
-    // then pass only_root_at, as in nearest_parameter_certified. The others
-    // are solved in full.
+    // then pass only_root_at or minimum_at, as in
+    // nearest_parameter_certified. The others go through that one by one.
 #if defined(__AVX512F__)
     // (Eight lanes only where they are one register: as two AVX halves the
     // state no longer fits the registers.)
@@ -490,7 +558,8 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         }
         for (int k = 0; k < count; ++k) {
             const size_t i = pending[k];
-            t[i] = !certify[k] || only_root_at(pending_coef[k], s.t[k]) ? s.t[k] : nearest_point(c, q[i]).t;
+            const bool certified = !certify[k] || only_root_at(pending_coef[k], s.t[k]) || minimum_at(c, q[i], s.t[k]);
+            t[i] = certified ? s.t[k] : nearest_point(c, q[i]).t;
         }
         count = 0;
     };

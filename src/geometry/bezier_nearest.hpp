@@ -20,9 +20,10 @@ struct NearestPoint {
 NearestPoint nearest_point(const Bezier& c, Vec2 q);
 
 // The nearest point by Newton's method on [C(t) - Q] . C'(t) from a close
-// first guess t0 (a fitted parameter); falls back to nearest_point when the
-// iteration does not settle on an interior minimum quickly or when an end of
-// the curve is nearer.
+// first guess t0 (a fitted parameter), where the root it settles on is
+// certified to be the minimum (the only root of the condition, or
+// |C(t) - Q|^2 - |C(r) - Q|^2 shown not negative on [0, 1]); falls back to
+// nearest_point where it is not, as when an end of the curve is nearer.
 NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0);
 
 // t[i] = nearest_point_near(c, q[i], t0[i]).t for every i (the same bits),
