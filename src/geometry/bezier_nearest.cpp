@@ -449,6 +449,22 @@ NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
 
 namespace {
 
+// nearest_condition for several points (a Quad or an Oct of them), lane by
+// lane, with its operations in its order: the same bits.
+template <class V>
+void nearest_conditions_of(const Bezier& c, V qx, V qy, V (&coef)[6]) {
+    const Vec2 dj[3] = {(c.p[1] - c.p[0]) * 3.0, (c.p[2] - c.p[1]) * 3.0, (c.p[3] - c.p[2]) * 3.0};
+    constexpr double kBinom3[4] = {1, 3, 3, 1};
+    constexpr double kBinom2[3] = {1, 2, 1};
+    constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
+    for (auto& v : coef) v = V{} + 0.0;
+    for (int i = 0; i < 4; ++i) {
+        const V cx = c.p[i].x - qx, cy = c.p[i].y - qy;
+        for (int j = 0; j < 3; ++j) coef[i + j] += (cx * dj[j].x + cy * dj[j].y) * (kBinom3[i] * kBinom2[j]);
+    }
+    for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
+}
+
 // newton_terms for several points (a Quad or an Oct of them), lane by lane:
 // every lane does the same operations in the same order as newton_terms
 // (Bezier::eval, derivative and second_derivative written out), so its
@@ -563,8 +579,19 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         }
         count = 0;
     };
+    Lanes coef_lanes[6];
     for (size_t i = 0; i < q.size(); ++i) {
-        const std::array<double, 6> coef = nearest_condition(c, q[i]);
+        const int lane = int(i % kLanes);
+        if (lane == 0) {
+            Lanes qx{}, qy{};
+            for (int k = 0; k < kLanes && i + size_t(k) < q.size(); ++k) {
+                qx[k] = q[i + size_t(k)].x;
+                qy[k] = q[i + size_t(k)].y;
+            }
+            nearest_conditions_of(c, qx, qy, coef_lanes);
+        }
+        std::array<double, 6> coef;
+        for (int k = 0; k < 6; ++k) coef[size_t(k)] = coef_lanes[k][lane];
         if (!(coef[0] < 0 && coef[5] > 0)) {
             t[i] = nearest_parameter_certified(c, q[i], coef, t0[i]);
             continue;
