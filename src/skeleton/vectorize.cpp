@@ -13,28 +13,36 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
                                             const RadiusField& radius, double T) {
     std::vector<SkeletonCurve> out;
     std::vector<double> nearest;  // the nearest-point parameters of a curve's inner pixels
+    // Buffers kept from chain to chain and fit to fit.
+    std::vector<Vec2> loop_pts;
+    std::vector<double> radii, tolerance;
+    std::vector<std::pair<int, int>> stack;  // spans [a, b] of chain indices, inclusive; a loop closes on its start
+    FittedCurve f;
     for (const auto& chain : chains) {
         const int n = int(chain.pixels.size());
         if (n < 2) continue;
         // A chain index of a span (at most n: a loop closes on its start).
         const auto wrap = [n](size_t k) { return k < size_t(n) ? k : k - size_t(n); };
-        std::vector<Vec2> all(n);
-        for (int i = 0; i < n; ++i) all[i] = chain.pixels[i].vec();
+        // The chain's points, and for a loop its first again at the end
+        // (room made first, so that `all` stays valid).
+        loop_pts.reserve(size_t(n) + 1);
+        loop_pts.resize(size_t(n));
+        for (int i = 0; i < n; ++i) loop_pts[size_t(i)] = chain.pixels[size_t(i)].vec();
+        const std::span<const Vec2> all(loop_pts.data(), size_t(n));
         // Every pixel's radius and Eq. 3.6 tolerance once, the squared
         // distances fetched some pixels ahead (the distance array is
         // crop-sized and cold by now; the chain wanders over it).
-        std::vector<double> radii(static_cast<size_t>(n)), tolerance(static_cast<size_t>(n));
+        radii.resize(size_t(n));
+        tolerance.resize(size_t(n));
         constexpr int kAhead = 8;
         for (int i = 0; i < n; ++i) {
             if (i + kAhead < n) radius.prefetch(chain.pixels[size_t(i + kAhead)]);
             radii[size_t(i)] = radius.at(chain.pixels[size_t(i)]);
             tolerance[size_t(i)] = std::min(T, std::max(1.0, radii[size_t(i)]));
         }
-        // Spans [a, b] of chain indices, inclusive; a loop closes on its start.
-        std::vector<std::pair<int, int>> stack;
-        std::vector<Vec2> loop_pts = all;
+        stack.clear();
         if (chain.loop()) {
-            loop_pts.push_back(all[0]);
+            loop_pts.push_back(loop_pts[0]);
             int far = 0;
             for (int i = 1; i < n; ++i)
                 if (norm2(all[i] - all[0]) > norm2(all[far] - all[0])) far = i;
@@ -50,7 +58,7 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
             const int a = stack.back().first, b = stack.back().second;
             stack.pop_back();
             const std::span<const Vec2> pts(loop_pts.data() + a, size_t(b - a + 1));
-            FittedCurve f = fit_points(pts, false, T);
+            fit_points(pts, false, T, f, false);
             const Bezier& c = f.bezier;
             if (b - a >= 4) {
                 // Eq. 3.6: the tolerance at a pixel is min(T, its radius)
