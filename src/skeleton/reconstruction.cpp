@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "raster/row_divider.hpp"
 #include "raster/runs.hpp"
 
 namespace satinflow {
@@ -36,10 +37,13 @@ double error_of(const Mask& shape, std::span<const int32_t> centres, const std::
     // The squared distances are fetched some centres ahead: the distance
     // array is crop-sized and cold by now, and the skeleton is spread over it.
     constexpr size_t kAhead = 16;
+    const RowDivider rows(uint32_t(std::max(w, 1)));  // a centre's column and row without a division
     for (size_t k = 0; k < centres.size(); ++k) {
         if (k + kAhead < centres.size()) __builtin_prefetch(distance2.data() + centres[k + kAhead]);
         const int32_t i = centres[k];
-        const int y = i / w, x = i % w;
+        uint32_t ux, uy;
+        rows.split(uint32_t(i), ux, uy);
+        const int y = int(uy), x = int(ux);
         const int64_t d = distance2[size_t(i)];  // widened for the row arithmetic
         // Row dy of the disk spans |dx| <= half(dy), the largest half with
         // half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
