@@ -72,6 +72,11 @@ struct Bezier {
         return (p[1] - p[0]) * (3 * u * u) + (p[2] - p[1]) * (6 * u * t) +
                (p[3] - p[2]) * (3 * t * t);
     }
+    // The polynomial form C(t) = a[0] + a[1] t + a[2] t^2 + a[3] t^3.
+    std::array<Vec2, 4> power() const {
+        return {p[0], (p[1] - p[0]) * 3.0, (p[2] - p[1]) * 3.0 - (p[1] - p[0]) * 3.0,
+                (p[3] - p[0]) + (p[1] - p[2]) * 3.0};
+    }
     // Second derivative C''(t).
     Vec2 second_derivative(double t) const {
         return (p[2] - p[1] * 2.0 + p[0]) * (6 * (1.0 - t)) + (p[3] - p[2] * 2.0 + p[1]) * (6 * t);

@@ -234,19 +234,28 @@ std::vector<double> bernstein_roots(const std::vector<double>& coef) {
 namespace {
 
 // Bernstein coefficients of f(t) = (C(t) - q) . C'(t), degree 5:
-// sum_i sum_j dot(c_i, d_j) B_i^3 B_j^2, and B_i^3 B_j^2 = C(3,i) C(2,j) / C(5,i+j) B_{i+j}^5.
-std::array<double, 6> nearest_condition(const Bezier& c, Vec2 q) {
-    const Vec2 ci[4] = {c.p[0] - q, c.p[1] - q, c.p[2] - q, c.p[3] - q};
+// sum_i sum_j dot(c_i, d_j) B_i^3 B_j^2, and B_i^3 B_j^2 = C(3,i) C(2,j) / C(5,i+j) B_{i+j}^5,
+// with c_i = p_i - q and d_j = 3 (p_{j+1} - p_j). For V = double one point;
+// for a Quad or an Oct of them, lane by lane with the same operations in the
+// same order: the same bits.
+template <class V>
+void nearest_conditions_of(const Bezier& c, V qx, V qy, V (&coef)[6]) {
     const Vec2 dj[3] = {(c.p[1] - c.p[0]) * 3.0, (c.p[2] - c.p[1]) * 3.0, (c.p[3] - c.p[2]) * 3.0};
     constexpr double kBinom3[4] = {1, 3, 3, 1};
     constexpr double kBinom2[3] = {1, 2, 1};
     constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
-    std::array<double, 6> coef{};
+    for (auto& v : coef) v = V{} + 0.0;
     for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 3; ++j) coef[i + j] += dot(ci[i], dj[j]) * (kBinom3[i] * kBinom2[j]);
+        const V cx = c.p[i].x - qx, cy = c.p[i].y - qy;
+        for (int j = 0; j < 3; ++j) coef[i + j] += (cx * dj[j].x + cy * dj[j].y) * (kBinom3[i] * kBinom2[j]);
     }
     for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
-    return coef;
+}
+
+std::array<double, 6> nearest_condition(const Bezier& c, Vec2 q) {
+    double coef[6];
+    nearest_conditions_of(c, q.x, q.y, coef);
+    return {coef[0], coef[1], coef[2], coef[3], coef[4], coef[5]};
 }
 
 }  // namespace
@@ -377,8 +386,8 @@ bool above(const std::array<double, 5>& b, double m, int depth) {
     return above(left, m, depth - 1) && above(right, m, depth - 1);
 }
 
-// Whether r, a stationary point of D(t) = |C(t) - q|^2 (about: found by
-// Newton's method), is where D is least on [0, 1], certified where f may
+// Whether r, a stationary point of D(t) = |C(t) - q|^2 (to rounding: one
+// found by Newton's method), is where D is least on [0, 1], certified where f may
 // have other roots: dividing D(t) - D(r) by (t - r) twice leaves
 // D(t) - D(r) = (t - r)^2 E(t) + (t - r) D'(r), and when every Bernstein
 // coefficient of E (degree 4) is above a margin m, D(t) - D(r) > 0 wherever
@@ -386,8 +395,8 @@ bool above(const std::array<double, 5>& b, double m, int depth) {
 // to the curve's size, against rounding in the coefficients.)
 bool minimum_at(const Bezier& c, Vec2 q, double r) {
     // C(t) - q = a0 + a1 t + a2 t^2 + a3 t^3, D(t) = d0 + d1 t + ... + d6 t^6.
-    const Vec2 a0 = c.p[0] - q, a1 = (c.p[1] - c.p[0]) * 3.0, a2 = (c.p[0] - c.p[1] * 2.0 + c.p[2]) * 3.0;
-    const Vec2 a3 = c.p[3] - c.p[0] + (c.p[1] - c.p[2]) * 3.0;
+    const std::array<Vec2, 4> a = c.power();
+    const Vec2 a0 = a[0] - q, a1 = a[1], a2 = a[2], a3 = a[3];
     const double d[7] = {dot(a0, a0),
                          2.0 * dot(a0, a1),
                          2.0 * dot(a0, a2) + dot(a1, a1),
@@ -448,22 +457,6 @@ NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
 }
 
 namespace {
-
-// nearest_condition for several points (a Quad or an Oct of them), lane by
-// lane, with its operations in its order: the same bits.
-template <class V>
-void nearest_conditions_of(const Bezier& c, V qx, V qy, V (&coef)[6]) {
-    const Vec2 dj[3] = {(c.p[1] - c.p[0]) * 3.0, (c.p[2] - c.p[1]) * 3.0, (c.p[3] - c.p[2]) * 3.0};
-    constexpr double kBinom3[4] = {1, 3, 3, 1};
-    constexpr double kBinom2[3] = {1, 2, 1};
-    constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
-    for (auto& v : coef) v = V{} + 0.0;
-    for (int i = 0; i < 4; ++i) {
-        const V cx = c.p[i].x - qx, cy = c.p[i].y - qy;
-        for (int j = 0; j < 3; ++j) coef[i + j] += (cx * dj[j].x + cy * dj[j].y) * (kBinom3[i] * kBinom2[j]);
-    }
-    for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
-}
 
 // newton_terms for several points (a Quad or an Oct of them), lane by lane:
 // every lane does the same operations in the same order as newton_terms

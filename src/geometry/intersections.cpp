@@ -82,10 +82,8 @@ std::vector<LineCurveHit> line_curve_intersections(const Bezier& c, Vec2 origin,
     // The line's normal form n . (x - origin) = 0; the curve's polynomial
     // form A t^3 + B t^2 + C t + D (4.1) substituted into it.
     const Vec2 n{-direction.y, direction.x};
-    const Vec2 A = (c.p[3] - c.p[0]) + (c.p[1] - c.p[2]) * 3.0;
-    const Vec2 B = (c.p[2] - c.p[1]) * 3.0 - (c.p[1] - c.p[0]) * 3.0;
-    const Vec2 C = (c.p[1] - c.p[0]) * 3.0;
-    const Vec2 D = c.p[0] - origin;
+    const std::array<Vec2, 4> a = c.power();
+    const Vec2 A = a[3], B = a[2], C = a[1], D = a[0] - origin;
     constexpr double kSlack = 1e-9;
     for (double t : solve_cubic(dot(n, A), dot(n, B), dot(n, C), dot(n, D))) {
         if (t < -kSlack || t > 1 + kSlack) continue;

@@ -122,7 +122,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     SkeletonGraph g;
     GraphWorkspace local;
     GraphWorkspace& ws = workspace ? *workspace : local;
-    if (only_removed && workspace && ws.has_pixels) drop_removed(s, ws);
+    if (only_removed && ws.has_pixels) drop_removed(s, ws);
     else scan_pixels(s, ws);
     ws.has_pixels = true;
     const int n_pixels = int(ws.pixels.size());

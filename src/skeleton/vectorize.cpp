@@ -23,12 +23,9 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
         if (n < 2) continue;
         // A chain index of a span (at most n: a loop closes on its start).
         const auto wrap = [n](size_t k) { return k < size_t(n) ? k : k - size_t(n); };
-        // The chain's points, and for a loop its first again at the end
-        // (room made first, so that `all` stays valid).
-        loop_pts.reserve(size_t(n) + 1);
+        // The chain's points (for a loop, its first again at the end).
         loop_pts.resize(size_t(n));
         for (int i = 0; i < n; ++i) loop_pts[size_t(i)] = chain.pixels[size_t(i)].vec();
-        const std::span<const Vec2> all(loop_pts.data(), size_t(n));
         // Every pixel's radius and Eq. 3.6 tolerance once, the squared
         // distances fetched some pixels ahead (the distance array is
         // crop-sized and cold by now; the chain wanders over it).
@@ -42,10 +39,10 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
         }
         stack.clear();
         if (chain.loop()) {
-            loop_pts.push_back(loop_pts[0]);
             int far = 0;
             for (int i = 1; i < n; ++i)
-                if (norm2(all[i] - all[0]) > norm2(all[far] - all[0])) far = i;
+                if (norm2(loop_pts[size_t(i)] - loop_pts[0]) > norm2(loop_pts[size_t(far)] - loop_pts[0])) far = i;
+            loop_pts.push_back(loop_pts[0]);
             if (far == 0) far = n / 2;
             stack.push_back({far, n});
             stack.push_back({0, far});
