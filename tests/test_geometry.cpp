@@ -11,6 +11,7 @@
 
 #include "geometry/bezier_fit.hpp"
 #include "geometry/bezier_nearest.hpp"
+#include "geometry/curve_fit.hpp"
 #include "geometry/curve_index.hpp"
 #include "satinflow/geometry.hpp"
 
@@ -130,6 +131,65 @@ TEST(BezierFit, DegenerateInputsGiveSegment) {
     const std::vector<Vec2> three{{0, 0}, {0, 0}, {4, 4}};
     const Bezier flat = fit_cubic(three, std::vector<double>{0.0, 0.0, 1.0});
     EXPECT_EQ(flat.p, Bezier::line({0, 0}, {4, 4}).p);
+}
+
+// fit_points against a direct evaluation: its parametric error is the
+// largest |p_i - C(t_i)| (Bezier::eval), its worst point the interior point
+// where that is largest, its parameters run from 0 to 1 (without decreasing
+// on a cubic),
+// and the reparameterisation never leaves a fit worse than the first.
+TEST(CurveFit, ErrorAndWorstPointAgreeWithDirectEvaluation) {
+    std::mt19937 rng(77);
+    int reparameterised = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const int n = 3 + trial % 61;
+        const bool unit = trial % 3 == 0, linear = trial % 7 == 0;
+        std::vector<Vec2> pts;
+        if (unit) {
+            // A 4-connected pixel path (unit steps), turning now and then.
+            Pixel p{0, 0};
+            int dir = 0;
+            const Pixel steps[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+            for (int i = 0; i < n; ++i) {
+                pts.push_back(p.vec());
+                if (uniform(rng, 0, 1) < 0.3) dir = (dir + (uniform(rng, 0, 1) < 0.5 ? 1 : 3)) % 4;
+                p = {p.x + steps[dir].x, p.y + steps[dir].y};
+            }
+        } else {
+            const Bezier c = random_curve(rng, -40, 40);
+            for (int i = 0; i < n; ++i) pts.push_back(c.eval(i / double(n - 1)) + random_point(rng, -1.5, 1.5));
+        }
+        const double target = uniform(rng, 0.5, 3.0);
+        FittedCurve f;
+        fit_points(pts, linear, target, f, unit);
+        ASSERT_EQ(f.t.size(), pts.size());
+        EXPECT_EQ(f.t.front(), 0.0);
+        EXPECT_EQ(f.t.back(), 1.0);
+        // (A straight segment's parameters are projections, which a path
+        // that turns back does not keep in order.)
+        for (int i = 1; i < n && !linear; ++i) EXPECT_LE(f.t[i - 1], f.t[i]) << "trial " << trial << " i " << i;
+        double error = 0, worst = -1;
+        for (int i = 0; i < n; ++i) {
+            const double d = distance(pts[i], f.bezier.eval(f.t[i]));
+            error = std::max(error, d);
+            if (i > 0 && i + 1 < n) worst = std::max(worst, d);
+        }
+        EXPECT_NEAR(f.param_error, error, 1e-9) << "trial " << trial;
+        if (n > 2) {
+            ASSERT_GT(f.worst, 0) << "trial " << trial;
+            ASSERT_LT(f.worst, n - 1) << "trial " << trial;
+            EXPECT_NEAR(distance(pts[f.worst], f.bezier.eval(f.t[f.worst])), worst, 1e-9) << "trial " << trial;
+            EXPECT_NEAR(std::sqrt(f.worst_distance2), worst, 1e-9) << "trial " << trial;
+        } else {
+            EXPECT_EQ(f.worst, -1);
+        }
+        // The first fit alone (a target it meets at once: no reparameterisation).
+        FittedCurve first;
+        fit_points(pts, linear, 1e9, first, unit);
+        EXPECT_LE(f.param_error, first.param_error + 1e-12) << "trial " << trial;
+        reparameterised += f.param_error < first.param_error;
+    }
+    EXPECT_GT(reparameterised, 50);  // the reparameterisation did run
 }
 
 TEST(BezierFit, IsLeastSquaresOptimal) {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "geometry/lanes.hpp"
+#include "geometry/lanes8.hpp"
 
 namespace satinflow {
 
@@ -28,26 +28,48 @@ std::vector<double> chord_parameters(std::span<const Vec2> pts) {
 
 namespace {
 
-// The least-squares solve over the points' bases. The sums run in point
-// order; x and y (and the two diagonal terms) side by side in a lane each,
-// which keeps every sum's order and so its bits.
-Bezier solve_cubic(std::span<const Vec2> pts, std::span<const CubicBasis> basis) {
-    const Vec2 p0 = pts.front();
-    const Vec2 p3 = pts.back();
-    const Pair q0 = {p0.x, p0.y}, q3 = {p3.x, p3.y};
-    Pair diag = {0.0, 0.0}, s1 = {0.0, 0.0}, s2 = {0.0, 0.0};
-    double a12 = 0.0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        const double b0 = basis[i].b0, b1 = basis[i].b1, b2 = basis[i].b2, b3 = basis[i].b3;
-        const Pair r = Pair{pts[i].x, pts[i].y} - q0 * b0 - q3 * b3;  // residual the inner points must explain
-        const Pair b12 = {b1, b2};
-        diag += b12 * b12;
-        a12 += b1 * b2;
-        s1 += r * b1;
-        s2 += r * b2;
-    }
-    const double a1 = diag[0], a2 = diag[1];
-    const Vec2 c1{s1[0], s1[1]}, c2{s2[0], s2[1]};
+// The sums of the normal equations: with B_k = B_k^3(t_i) and the residual
+// r_i = p_i - P0 B_0 - P3 B_3 that the inner control points must explain,
+// A = [sum B_1^2, sum B_1 B_2; sum B_1 B_2, sum B_2^2] and the right-hand
+// sides sum r_i B_1, sum r_i B_2 (x and y). V is a double or a lane-full of
+// points.
+template <class V>
+struct NormalSums {
+    V b11{}, b22{}, b12{}, r1x{}, r1y{}, r2x{}, r2y{};
+};
+
+template <class V>
+inline void add_points(NormalSums<V>& s, V t, V px, V py, Vec2 p0, Vec2 p3) {
+    const V u = 1.0 - t;
+    const V b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
+    const V rx = px - p0.x * b0 - p3.x * b3, ry = py - p0.y * b0 - p3.y * b3;
+    s.b11 += b1 * b1;
+    s.b22 += b2 * b2;
+    s.b12 += b1 * b2;
+    s.r1x += rx * b1;
+    s.r1y += ry * b1;
+    s.r2x += rx * b2;
+    s.r2y += ry * b2;
+}
+
+}  // namespace
+
+Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t) {
+    const std::size_t n = pts.size();
+    if (n < 3 || t.size() != n) return Bezier::line(pts.front(), pts.back());
+    const Vec2 p0 = pts.front(), p3 = pts.back();
+    // Eight points at a time, each lane summing every eighth; the lanes and
+    // the rest are added in a fixed order, so the result does not depend on
+    // anything but the input.
+    NormalSums<Oct> lanes;
+    NormalSums<double> rest;
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) add_points(lanes, load8(t.data() + i), xs8(&pts[i]), ys8(&pts[i]), p0, p3);
+    for (; i < n; ++i) add_points(rest, t[i], pts[i].x, pts[i].y, p0, p3);
+    const double a1 = lane_sum(lanes.b11) + rest.b11, a2 = lane_sum(lanes.b22) + rest.b22;
+    const double a12 = lane_sum(lanes.b12) + rest.b12;
+    const Vec2 c1{lane_sum(lanes.r1x) + rest.r1x, lane_sum(lanes.r1y) + rest.r1y};
+    const Vec2 c2{lane_sum(lanes.r2x) + rest.r2x, lane_sum(lanes.r2y) + rest.r2y};
     const double scale = a1 * a2;
     const double det = scale - a12 * a12;
     if (!(scale > 0.0) || !(std::fabs(det) >= 1e-12 * scale)) return Bezier::line(p0, p3);
@@ -55,20 +77,6 @@ Bezier solve_cubic(std::span<const Vec2> pts, std::span<const CubicBasis> basis)
     const Vec2 p1 = (c1 * a2 - c2 * a12) / det;
     const Vec2 p2 = (c2 * a1 - c1 * a12) / det;
     return Bezier{{p0, p1, p2, p3}};
-}
-
-}  // namespace
-
-Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t) {
-    if (pts.size() < 3 || t.size() != pts.size()) return Bezier::line(pts.front(), pts.back());
-    std::vector<CubicBasis> basis(t.begin(), t.end());
-    return solve_cubic(pts, basis);
-}
-
-Bezier fit_cubic(std::span<const Vec2> pts, std::span<const double> t, std::span<CubicBasis> basis) {
-    for (std::size_t i = 0; i < t.size() && i < basis.size(); ++i) basis[i] = CubicBasis(t[i]);
-    if (pts.size() < 3 || t.size() != pts.size()) return Bezier::line(pts.front(), pts.back());
-    return solve_cubic(pts, basis);
 }
 
 }  // namespace satinflow

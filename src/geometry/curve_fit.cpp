@@ -1,82 +1,63 @@
 #include "geometry/curve_fit.hpp"
 
 #include <algorithm>
-#include <limits>
+#include <array>
 
 #include "geometry/bezier_fit.hpp"
-#include "geometry/lanes.hpp"
+#include "geometry/lanes8.hpp"
 
 namespace satinflow {
 namespace {
 
-// One Newton step towards the nearest point: t - f(t) / f'(t) with
-// f = (C(t) - p) . C'(t), clamped to [0, 1]; `at` is C(t).
-double newton_step(const Bezier& c, Vec2 p, double t, Vec2 at) {
-    const Vec2 d = at - p, d1 = c.derivative(t), d2 = c.second_derivative(t);
-    const double f = dot(d, d1), df = dot(d1, d1) + dot(d, d2);
-    if (std::abs(df) < 1e-12) return t;
-    return std::clamp(t - f / df, 0.0, 1.0);
-}
-
-// newton_step for the interior points 1..n-2 of a fit, four at a time lane by
-// lane where it can (Bezier::derivative and second_derivative written out,
-// std::clamp as min(max(.)), in the same order: the same bits). `on` holds
-// the curve points C(t_i).
-void newton_steps(const Bezier& c, std::span<const Vec2> pts, std::span<const Vec2> on, std::vector<double>& t) {
+// The curve's points C(t_i) at the interior parameters (into x and y, from
+// its polynomial form) and the parametric error max |p_i - C(t_i)| over all
+// points; the worst interior point (the first of equals) goes into f. The
+// interior points go eight at a time, each lane taking every eighth.
+double measure(const Bezier& c, std::span<const Vec2> pts, std::span<const double> t, double* x, double* y,
+               FittedCurve& f) {
     const size_t n = pts.size();
-    const Quad zero = {0, 0, 0, 0}, one = {1, 1, 1, 1}, tiny = {1e-12, 1e-12, 1e-12, 1e-12};
+    const std::array<Vec2, 4> a = c.power();
+    auto at = [&](auto tt, auto& cx, auto& cy) {
+        cx = a[0].x + tt * (a[1].x + tt * (a[2].x + tt * a[3].x));
+        cy = a[0].y + tt * (a[1].y + tt * (a[2].y + tt * a[3].y));
+    };
+    Oct e8{}, best8 = Oct{} - 1.0, worst8 = Oct{} - 1.0, index8 = {1, 2, 3, 4, 5, 6, 7, 8};
+    OctMask nan8{};
     size_t i = 1;
-    for (; i + 4 < n; i += 4) {
-        const Quad tt = {t[i], t[i + 1], t[i + 2], t[i + 3]};
-        const DerivativesOf<Quad> d = derivatives_of(c, tt);
-        const Quad dx = xs4(on.data() + i) - xs4(pts.data() + i);
-        const Quad dy = ys4(on.data() + i) - ys4(pts.data() + i);
-        const Quad f = dx * d.d1x + dy * d.d1y;
-        const Quad df = (d.d1x * d.d1x + d.d1y * d.d1y) + (dx * d.d2x + dy * d.d2y);
-        Quad next = tt - f / df;
-        next = next < zero ? zero : next;
-        next = one < next ? one : next;
-        const QuadMask flat = (df < tiny) & (df > -tiny);  // |df| < 1e-12
-        const Quad r = flat ? tt : next;
-        for (int k = 0; k < 4; ++k) t[i + size_t(k)] = r[k];
+    for (; i + 8 < n; i += 8) {
+        Oct cx, cy;
+        at(load8(&t[i]), cx, cy);
+        store8(x + i, cx);
+        store8(y + i, cy);
+        const Oct dx = xs8(&pts[i]) - cx, dy = ys8(&pts[i]) - cy;
+        const Oct d = dx * dx + dy * dy;
+        e8 = e8 < d ? d : e8;  // std::max(e, d): a NaN does not count
+        const OctMask better = d > best8;
+        best8 = better ? d : best8;
+        worst8 = better ? index8 : worst8;
+        nan8 |= d != d;
+        index8 += 8.0;
     }
-    for (; i + 1 < n; ++i) t[i] = newton_step(c, pts[i], t[i], on[i]);
-}
-
-// The parametric error max |p_i - C(t_i)| from the curve's points C(t_i);
-// records the worst interior point in f. The interior points go four at a
-// time, each lane taking every fourth (the maximum does not depend on the
-// order, and each lane keeps its first worst point; the ends are taken
-// last).
-double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, FittedCurve& f) {
-    const size_t n = pts.size();
-    auto d2_at = [&](size_t i) { return norm2(pts[i] - on[i]); };
-    Quad e4 = {0, 0, 0, 0}, best4 = {-1, -1, -1, -1}, worst4 = {-1, -1, -1, -1}, index4 = {1, 2, 3, 4};
-    QuadMask nan4 = {0, 0, 0, 0};
-    size_t i = 1;
-    for (; i + 4 < n; i += 4) {
-        const Quad dx = xs4(pts.data() + i) - xs4(on.data() + i);
-        const Quad dy = ys4(pts.data() + i) - ys4(on.data() + i);
-        const Quad d = dx * dx + dy * dy;
-        e4 = e4 < d ? d : e4;  // std::max(e, d)
-        const QuadMask better = d > best4;
-        best4 = better ? d : best4;
-        worst4 = better ? index4 : worst4;
-        nan4 |= d != d;
-        index4 += 4.0;
-    }
-    double e = std::max(std::max(e4[0], e4[1]), std::max(e4[2], e4[3]));
+    double e = 0;
     int worst = -1;
     double best = -1;
-    for (int lane = 0; lane < 4; ++lane) {
-        if (best4[lane] > best || (best4[lane] == best && worst4[lane] >= 0 && worst4[lane] < worst)) {
-            best = best4[lane];
-            worst = int(worst4[lane]);
+    bool nan = false;
+    for (int lane = 0; lane < 8; ++lane) {
+        e = std::max(e, e8[lane]);
+        nan = nan || nan8[lane] != 0;
+        if (best8[lane] > best || (best8[lane] == best && worst8[lane] >= 0 && worst8[lane] < worst)) {
+            best = best8[lane];
+            worst = int(worst8[lane]);
         }
     }
-    bool nan = (nan4[0] | nan4[1] | nan4[2] | nan4[3]) != 0;
+    auto d2_at = [&](size_t k) {
+        double cx, cy;
+        at(t[k], cx, cy);
+        return norm2(pts[k] - Vec2{cx, cy});
+    };
     for (; i + 1 < n; ++i) {
-        const double d = d2_at(i);
+        at(t[i], x[i], y[i]);
+        const double d = norm2(pts[i] - Vec2{x[i], y[i]});
         e = std::max(e, d);
         if (d > best) {
             best = d;
@@ -92,11 +73,42 @@ double parametric_error(std::span<const Vec2> pts, std::span<const Vec2> on, Fit
     return std::sqrt(e);
 }
 
+// One Newton step towards the nearest point for every interior parameter,
+// t_i - f(t_i) / f'(t_i) with f = (C(t) - p) . C'(t), clamped to [0, 1] (t_i
+// kept where f' is about 0); (x, y) hold the curve points C(t_i). Eight
+// points at a time where it can.
+void newton_steps(const Bezier& c, std::span<const Vec2> pts, const double* x, const double* y,
+                  std::span<const double> t, std::vector<double>& next) {
+    const size_t n = pts.size();
+    const std::array<Vec2, 4> a = c.power();
+    // C'(t) = a1 + t (2 a2 + 3 a3 t), C''(t) = 2 a2 + 6 a3 t.
+    const Vec2 a2 = a[2] * 2.0, a3 = a[3] * 3.0, s3 = a[3] * 6.0;
+    auto step = [&](auto tt, auto cx, auto cy, auto px, auto py) {
+        using V = decltype(tt);
+        const V dx = cx - px, dy = cy - py;
+        const V d1x = a[1].x + tt * (a2.x + tt * a3.x), d1y = a[1].y + tt * (a2.y + tt * a3.y);
+        const V d2x = a2.x + tt * s3.x, d2y = a2.y + tt * s3.y;
+        const V fv = dx * d1x + dy * d1y;
+        const V df = (d1x * d1x + d1y * d1y) + (dx * d2x + dy * d2y);
+        V r = tt - fv / df;
+        const V zero = V{} + 0.0, one = V{} + 1.0;
+        r = r < zero ? zero : r;
+        r = one < r ? one : r;
+        return (df < 1e-12) & (df > -1e-12) ? tt : r;
+    };
+    next.resize(n);
+    next[0] = t[0];
+    next[n - 1] = t[n - 1];
+    size_t i = 1;
+    for (; i + 8 < n; i += 8)
+        store8(&next[i], step(load8(&t[i]), load8(x + i), load8(y + i), xs8(&pts[i]), ys8(&pts[i])));
+    for (; i + 1 < n; ++i) next[i] = step(t[i], x[i], y[i], pts[i].x, pts[i].y);
+}
+
 // Per-thread buffers of the fits, kept between calls.
 struct Scratch {
-    std::vector<CubicBasis> basis;
-    std::vector<Vec2> on, trial_on;  // curve points at the parameters
-    std::vector<double> t2;          // a trial's parameters
+    std::vector<double> x, y, trial_x, trial_y;  // curve points at the parameters
+    std::vector<double> t2;                      // a trial's parameters
 };
 
 Scratch& scratch() {
@@ -104,20 +116,17 @@ Scratch& scratch() {
     return s;
 }
 
-// Chord-length parameters into t; for points a unit apart they are i / (n - 1),
-// the same bits as chord_parameters gives (its sums of ones are exact).
+// Chord-length parameters into t; for points a unit apart they are i / (n - 1).
 void start_parameters(std::span<const Vec2> pts, bool unit_steps, std::vector<double>& t) {
     const size_t n = pts.size();
-    if (!unit_steps || n < 2 || n - 1 > size_t(std::numeric_limits<int>::max())) {
+    if (!unit_steps || n < 2) {
         t = chord_parameters(pts);
         return;
     }
     t.resize(n);
-    const double total = double(n - 1);
+    const double step = 1.0 / double(n - 1);
     t[0] = 0.0;
-    // (A 32-bit counter converts to double two at a time.)
-    const int inner_end = int(n - 1);
-    for (int i = 1; i < inner_end; ++i) t[size_t(i)] = double(i) / total;
+    for (size_t i = 1; i + 1 < n; ++i) t[i] = double(i) * step;
     t[n - 1] = 1.0;
 }
 
@@ -134,33 +143,30 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
         return;
     }
     Scratch& sc = scratch();
-    sc.on.resize(n);
+    sc.x.resize(n);
+    sc.y.resize(n);
     if (linear || n < 3) {
         f.bezier = Bezier::line(pts.front(), pts.back());
         f.t.resize(n);
         const Vec2 d = pts.back() - pts.front();
         const double len2 = norm2(d);
-        for (size_t i = 0; i < n; ++i) {
+        for (size_t i = 0; i < n; ++i)
             f.t[i] = len2 > 0 ? std::clamp(dot(pts[i] - pts.front(), d) / len2, 0.0, 1.0) : 0.0;
-            sc.on[i] = f.bezier.eval(f.t[i]);
-        }
-        f.param_error = parametric_error(pts, sc.on, f);
+        f.param_error = measure(f.bezier, pts, f.t, sc.x.data(), sc.y.data(), f);
         return;
     }
-    sc.basis.resize(n);
-    sc.trial_on.resize(n);
     start_parameters(pts, unit_steps, f.t);
-    f.bezier = fit_cubic(pts, f.t, sc.basis);
-    for (size_t i = 0; i < n; ++i) sc.on[i] = sc.basis[i].point(f.bezier);
-    f.param_error = parametric_error(pts, sc.on, f);
+    f.bezier = fit_cubic(pts, f.t);
+    f.param_error = measure(f.bezier, pts, f.t, sc.x.data(), sc.y.data(), f);
     // Reparameterising helps a near miss only: a fit several times worse than
     // the target will be split anyway (Schneider's rule of thumb: 4x).
     if (f.param_error > 4 * target) return;
+    sc.trial_x.resize(n);
+    sc.trial_y.resize(n);
     std::vector<double>& t2 = sc.t2;
     FittedCurve trial;  // the worst point of a trial fit
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
-        t2 = f.t;
-        newton_steps(f.bezier, pts, sc.on, t2);
+        newton_steps(f.bezier, pts, sc.x.data(), sc.y.data(), f.t, t2);
         // Kept nondecreasing, the running maximum in a register, from the
         // first parameter below its predecessor on (before it nothing
         // changes; usually there is none).
@@ -171,13 +177,13 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
             running = std::max(t2[i], running);
             t2[i] = running;
         }
-        Bezier c = fit_cubic(pts, t2, sc.basis);
-        for (size_t i = 0; i < n; ++i) sc.trial_on[i] = sc.basis[i].point(c);
-        double e = parametric_error(pts, sc.trial_on, trial);
+        const Bezier c = fit_cubic(pts, t2);
+        const double e = measure(c, pts, t2, sc.trial_x.data(), sc.trial_y.data(), trial);
         if (e >= f.param_error) break;
         f.bezier = c;
         f.t.swap(t2);
-        sc.on.swap(sc.trial_on);
+        sc.x.swap(sc.trial_x);
+        sc.y.swap(sc.trial_y);
         f.param_error = e;
         f.worst = trial.worst;
         f.worst_distance2 = trial.worst_distance2;
