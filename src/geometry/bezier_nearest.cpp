@@ -497,9 +497,18 @@ struct NewtonStatesOf {
         done[lane] = 0;
     }
     bool all_done() const {
-        long long all = -1;
-        for (int k = 0; k < L; ++k) all &= done[k];
-        return all != 0;
+        // The lanes ANDed pairwise by halves (no lane taken out one by one).
+        M all = done;
+        if constexpr (L == 8) {
+            all &= __builtin_shufflevector(all, all, 4, 5, 6, 7, 0, 1, 2, 3);
+            all &= __builtin_shufflevector(all, all, 2, 3, 0, 1, 6, 7, 4, 5);
+            all &= __builtin_shufflevector(all, all, 1, 0, 3, 2, 5, 4, 7, 6);
+        } else {
+            static_assert(L == 4);
+            all &= __builtin_shufflevector(all, all, 2, 3, 0, 1);
+            all &= __builtin_shufflevector(all, all, 1, 0, 3, 2);
+        }
+        return all[0] != 0;
     }
     void step(V f, V df) {
         const V zero{}, tiny = zero + 1e-13;
@@ -548,27 +557,37 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
     using LaneMask = QuadMask;
     constexpr int kLanes = 4;
 #endif
-    size_t pending[kLanes];
-    std::array<double, 6> pending_coef[kLanes];
-    bool certify[kLanes];
+    // Two groups of lanes iterate side by side: each step waits on the
+    // division and the curve evaluation before it, which the other group's
+    // step fills.
+    constexpr int kGroups = 2, kPending = kGroups * kLanes;
+    size_t pending[kPending];
+    std::array<double, 6> pending_coef[kPending];
+    bool certify[kPending];
     int count = 0;
     auto run = [&]() {
-        NewtonStatesOf<Lanes, LaneMask, kLanes> s;
-        Lanes qx = s.t, qy = s.t;
+        NewtonStatesOf<Lanes, LaneMask, kLanes> s[kGroups];
+        Lanes qx[kGroups], qy[kGroups];
+        for (int g = 0; g < kGroups; ++g) qx[g] = qy[g] = s[g].t;
         for (int k = 0; k < count; ++k) {
-            s.start(k, t0[pending[k]]);
-            qx[k] = q[pending[k]].x;
-            qy[k] = q[pending[k]].y;
+            const int g = k / kLanes, lane = k % kLanes;
+            s[g].start(lane, t0[pending[k]]);
+            qx[g][lane] = q[pending[k]].x;
+            qy[g][lane] = q[pending[k]].y;
         }
-        for (int iter = 0; iter < kNewtonIterations && !s.all_done(); ++iter) {
-            Lanes f, df;
-            newton_terms_of(c, qx, qy, s.t, f, df);
-            s.step(f, df);
+        // (A lane that is done is left as it is by a step.)
+        for (int iter = 0; iter < kNewtonIterations && !(s[0].all_done() && s[1].all_done()); ++iter) {
+            for (int g = 0; g < kGroups; ++g) {
+                Lanes f, df;
+                newton_terms_of(c, qx[g], qy[g], s[g].t, f, df);
+                s[g].step(f, df);
+            }
         }
         for (int k = 0; k < count; ++k) {
             const size_t i = pending[k];
-            const bool certified = !certify[k] || only_root_at(pending_coef[k], s.t[k]) || minimum_at(c, q[i], s.t[k]);
-            t[i] = certified ? s.t[k] : nearest_point(c, q[i]).t;
+            const double r = s[k / kLanes].t[k % kLanes];
+            const bool certified = !certify[k] || only_root_at(pending_coef[k], r) || minimum_at(c, q[i], r);
+            t[i] = certified ? r : nearest_point(c, q[i]).t;
         }
         count = 0;
     };
@@ -592,7 +611,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         certify[count] = !single_minimum(coef);
         pending_coef[count] = coef;
         pending[count++] = i;
-        if (count == kLanes) run();
+        if (count == kPending) run();
     }
     if (count > 0) run();
 }
