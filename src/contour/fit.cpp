@@ -31,9 +31,8 @@ public:
         twice_.insert(twice_.end(), loop.begin(), loop.end());
         // A traced contour is 4-connected: its chord-length parameters are
         // uniform (checked, the loop's closing step included).
-        unit_steps_ = true;
-        for (size_t i = 0; i < loop.size() && unit_steps_; ++i)
-            unit_steps_ = norm2(loop[(i + 1) % loop.size()] - loop[i]) == 1.0;
+        unit_steps_ = !loop.empty() && norm2(loop.front() - loop.back()) == 1.0;
+        for (size_t i = 1; i < loop.size() && unit_steps_; ++i) unit_steps_ = norm2(loop[i] - loop[i - 1]) == 1.0;
     }
 
     // Fits the pixels a..b (inclusive, cyclic; a < n, b < a + n).
@@ -102,8 +101,14 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
 
     // Initial knots: the first pixel and the pixel farthest from it.
     int far = 0;
-    for (int i = 1; i < n; ++i)
-        if (norm2(loop[i] - loop[0]) > norm2(loop[far] - loop[0])) far = i;
+    double far2 = 0;
+    for (int i = 1; i < n; ++i) {
+        const double d2 = norm2(loop[i] - loop[0]);
+        if (d2 > far2) {
+            far = i;
+            far2 = d2;
+        }
+    }
     if (far == 0) far = n / 2;
 
     Fitter fitter(loop, o);
