@@ -592,26 +592,41 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         count = 0;
     };
     Lanes coef_lanes[6];
-    for (size_t i = 0; i < q.size(); ++i) {
-        const int lane = int(i % kLanes);
-        if (lane == 0) {
-            Lanes qx{}, qy{};
-            for (int k = 0; k < kLanes && i + size_t(k) < q.size(); ++k) {
-                qx[k] = q[i + size_t(k)].x;
-                qy[k] = q[i + size_t(k)].y;
-            }
-            nearest_conditions_of(c, qx, qy, coef_lanes);
-        }
+    auto coef_of = [&](int lane) {
         std::array<double, 6> coef;
         for (int k = 0; k < 6; ++k) coef[size_t(k)] = coef_lanes[k][lane];
-        if (!(coef[0] < 0 && coef[5] > 0)) {
-            t[i] = nearest_parameter_certified(c, q[i], coef, t0[i]);
-            continue;
+        return coef;
+    };
+    for (size_t first = 0; first < q.size(); first += kLanes) {
+        const int lanes = int(std::min<size_t>(kLanes, q.size() - first));
+        Lanes qx{}, qy{};
+        for (int k = 0; k < lanes; ++k) {
+            qx[k] = q[first + size_t(k)].x;
+            qy[k] = q[first + size_t(k)].y;
         }
-        certify[count] = !single_minimum(coef);
-        pending_coef[count] = coef;
-        pending[count++] = i;
-        if (count == kPending) run();
+        nearest_conditions_of(c, qx, qy, coef_lanes);
+        // The bracket f(0) < 0 < f(1) and single_minimum's sign count, lane
+        // by lane: a change where a coefficient's sign differs from the one
+        // before it, or where it is 0.
+        const Lanes zero{};
+        const LaneMask bracket = (coef_lanes[0] < zero) & (coef_lanes[5] > zero);
+        LaneMask changes{}, positive = coef_lanes[0] > zero;
+        for (int k = 1; k < 6; ++k) {
+            const LaneMask next = coef_lanes[k] > zero;
+            changes -= (next != positive) | (coef_lanes[k] == zero);  // a mask is -1 where true
+            positive = next;
+        }
+        for (int lane = 0; lane < lanes; ++lane) {
+            const size_t i = first + size_t(lane);
+            if (!bracket[lane]) {
+                t[i] = nearest_parameter_certified(c, q[i], coef_of(lane), t0[i]);
+                continue;
+            }
+            certify[count] = changes[lane] != 1;
+            if (certify[count]) pending_coef[count] = coef_of(lane);
+            pending[count++] = i;
+            if (count == kPending) run();
+        }
     }
     if (count > 0) run();
 }
