@@ -139,14 +139,22 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
                 // (A repeated feature point weighs what its first occurrence
                 // did: never strictly better.) The parameter q is looked up
                 // once a side is chosen.
+                // (Selects rather than branches: which candidate wins is
+                // too irregular for the processor to guess.)
                 double best_left = -1, best_right = -1;
+                int left = -1, right = -1;
                 for (int j = 0; j < 9; ++j) {
-                    if (k.f[j] < 0 || k.len[j] < 1e-9) continue;
+                    const bool valid = k.f[j] >= 0 && !(k.len[j] < 1e-9);
                     const double side = k.side[j];
-                    const FeaturePoint pt{Vec2{k.x[j], k.y[j]}, k.f[j], 0.0};
-                    if (side < 0 && -side > best_left) { best_left = -side; ms.left = pt; }
-                    if (side > 0 && side > best_right) { best_right = side; ms.right = pt; }
+                    const double l = valid && side < 0 ? -side : -1.0, r = valid && side > 0 ? side : -1.0;
+                    const bool better_left = l > best_left, better_right = r > best_right;
+                    best_left = better_left ? l : best_left;
+                    left = better_left ? j : left;
+                    best_right = better_right ? r : best_right;
+                    right = better_right ? j : right;
                 }
+                if (left >= 0) ms.left = FeaturePoint{Vec2{k.x[left], k.y[left]}, k.f[left], 0.0};
+                if (right >= 0) ms.right = FeaturePoint{Vec2{k.x[right], k.y[right]}, k.f[right], 0.0};
             };
             choose(false);
             const BoundaryEntry* left = ms.left ? &traced.at(ms.left->curve) : nullptr;
