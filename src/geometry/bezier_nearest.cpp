@@ -325,19 +325,52 @@ struct NewtonState {
 
 constexpr int kNewtonIterations = 60;
 
-// f = (C(t) - q) . C'(t) and f' = C'(t) . C'(t) + (C(t) - q) . C''(t).
-void newton_terms(const Bezier& c, Vec2 q, double t, double& f, double& df) {
-    const Vec2 d = c.eval(t) - q, d1 = c.derivative(t), d2 = c.second_derivative(t);
-    f = dot(d, d1);
-    df = dot(d1, d1) + dot(d, d2);
-}
+// f(t) = (C(t) - q) . C'(t) in the power basis, f_0 + f_1 t + ... + f_5 t^5:
+// with C(t) - q = a0 + a1 t + a2 t^2 + a3 t^3 (a0 = P0 - q),
+//   f_0 = a0.a1, f_1 = 2 a0.a2 + a1.a1, f_2 = 3 a0.a3 + 3 a1.a2,
+//   f_3 = 4 a1.a3 + 2 a2.a2, f_4 = 5 a2.a3, f_5 = 3 a3.a3,
+// so only f_0..f_2 depend on the point. f and f' by Horner's scheme are what
+// Newton's method needs, far cheaper than the curve and its derivatives.
+// V is a double or a lane-full of points, every lane with the same
+// operations in the same order: the same bits as one point alone.
+struct NewtonPolynomial {
+    Vec2 p0, a1, a2, a3;
+    double a11, a12_3, f3, f4, f5, g3, g4, g5;  // g_k = k f_k
+
+    explicit NewtonPolynomial(const Bezier& c) {
+        const std::array<Vec2, 4> a = c.power();
+        p0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+        a11 = dot(a1, a1);
+        a12_3 = 3.0 * dot(a1, a2);
+        f3 = 4.0 * dot(a1, a3) + 2.0 * dot(a2, a2);
+        f4 = 5.0 * dot(a2, a3);
+        f5 = 3.0 * dot(a3, a3);
+        g3 = 3.0 * f3, g4 = 4.0 * f4, g5 = 5.0 * f5;
+    }
+    // A point's coefficients f_0, f_1, f_2.
+    template <class V>
+    void of_point(V qx, V qy, V (&f)[3]) const {
+        const V x = p0.x - qx, y = p0.y - qy;
+        f[0] = x * a1.x + y * a1.y;
+        f[1] = 2.0 * (x * a2.x + y * a2.y) + a11;
+        f[2] = 3.0 * (x * a3.x + y * a3.y) + a12_3;
+    }
+    // f(t) and f'(t).
+    template <class V>
+    void terms(const V (&c)[3], V t, V& f, V& df) const {
+        f = c[0] + t * (c[1] + t * (c[2] + t * (f3 + t * (f4 + t * f5))));
+        df = c[1] + t * (2.0 * c[2] + t * (g3 + t * (g4 + t * g5)));
+    }
+};
 
 // Newton's iteration from t0 on the bracket [0, 1]; f(0) < 0 < f(1).
-double newton_root(const Bezier& c, Vec2 q, double t0) {
+double newton_root(const NewtonPolynomial& poly, Vec2 q, double t0) {
+    double coef[3];
+    poly.of_point(q.x, q.y, coef);
     NewtonState s(t0);
     for (int iter = 0; iter < kNewtonIterations && !s.done; ++iter) {
         double f, df;
-        newton_terms(c, q, s.t, f, df);
+        poly.terms(coef, s.t, f, df);
         s.step(f, df);
     }
     return s.t;
@@ -424,17 +457,20 @@ bool minimum_at(const Bezier& c, Vec2 q, double r) {
 // The nearest parameter by Newton's method where f(0) < 0 < f(1) but the
 // coefficients' signs change more than once; the full search where the root
 // found is certified neither to be the only one nor to be the minimum.
-double nearest_parameter_certified(const Bezier& c, Vec2 q, const std::array<double, 6>& coef, double t0) {
+double nearest_parameter_certified(const Bezier& c, const NewtonPolynomial& poly, Vec2 q,
+                                   const std::array<double, 6>& coef, double t0) {
     if (coef[0] < 0 && coef[5] > 0) {
-        const double r = newton_root(c, q, t0);
+        const double r = newton_root(poly, q, t0);
         if (only_root_at(coef, r) || minimum_at(c, q, r)) return r;
     } else {
         // No bracket: Newton's steps from t0 while they go downhill (f' > 0),
         // to an interior stationary point that may be the minimum.
         double t = std::clamp(t0, 0.0, 1.0);
+        double point_coef[3];
+        poly.of_point(q.x, q.y, point_coef);
         for (int iter = 0; iter < kNewtonIterations; ++iter) {
             double f, df;
-            newton_terms(c, q, t, f, df);
+            poly.terms(point_coef, t, f, df);
             if (!(df > 0)) break;
             const double next = std::clamp(t - f / df, 0.0, 1.0);
             if (std::abs(next - t) < 1e-13) {
@@ -451,28 +487,14 @@ double nearest_parameter_certified(const Bezier& c, Vec2 q, const std::array<dou
 
 NearestPoint nearest_point_near(const Bezier& c, Vec2 q, double t0) {
     const std::array<double, 6> coef = nearest_condition(c, q);
-    const double t = single_minimum(coef) ? newton_root(c, q, t0) : nearest_parameter_certified(c, q, coef, t0);
+    const NewtonPolynomial poly(c);
+    const double t =
+        single_minimum(coef) ? newton_root(poly, q, t0) : nearest_parameter_certified(c, poly, q, coef, t0);
     const Vec2 p = c.eval(t);
     return NearestPoint{t, p, norm2(p - q)};
 }
 
 namespace {
-
-// newton_terms for several points (a Quad or an Oct of them), lane by lane:
-// every lane does the same operations in the same order as newton_terms
-// (Bezier::eval, derivative and second_derivative written out), so its
-// results are the same bits.
-template <class V>
-void newton_terms_of(const Bezier& c, V qx, V qy, V t, V& f, V& df) {
-    const V u = 1.0 - t;
-    const V b0 = u * u * u, b1 = 3.0 * u * u * t, b2 = 3.0 * u * t * t, b3 = t * t * t;
-    const V ex = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
-    const V ey = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
-    const DerivativesOf<V> d = derivatives_of(c, t);
-    const V dx = ex - qx, dy = ey - qy;
-    f = dx * d.d1x + dy * d.d1y;
-    df = (d.d1x * d.d1x + d.d1y * d.d1y) + (dx * d.d2x + dy * d.d2y);
-}
 
 // NewtonStates side by side, L lanes of V (mask type M): step() does, in
 // every lane not done, what NewtonState::step does (the same comparisons and
@@ -565,21 +587,25 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
     std::array<double, 6> pending_coef[kPending];
     bool certify[kPending];
     int count = 0;
+    const NewtonPolynomial poly(c);
     auto run = [&]() {
         NewtonStatesOf<Lanes, LaneMask, kLanes> s[kGroups];
-        Lanes qx[kGroups], qy[kGroups];
-        for (int g = 0; g < kGroups; ++g) qx[g] = qy[g] = s[g].t;
-        for (int k = 0; k < count; ++k) {
-            const int g = k / kLanes, lane = k % kLanes;
-            s[g].start(lane, t0[pending[k]]);
-            qx[g][lane] = q[pending[k]].x;
-            qy[g][lane] = q[pending[k]].y;
+        Lanes point_coef[kGroups][3];
+        for (int g = 0; g < kGroups; ++g) {
+            Lanes qx = s[g].t, qy = s[g].t;
+            for (int lane = 0; lane < kLanes && g * kLanes + lane < count; ++lane) {
+                const size_t i = pending[g * kLanes + lane];
+                s[g].start(lane, t0[i]);
+                qx[lane] = q[i].x;
+                qy[lane] = q[i].y;
+            }
+            poly.of_point(qx, qy, point_coef[g]);
         }
         // (A lane that is done is left as it is by a step.)
         for (int iter = 0; iter < kNewtonIterations && !(s[0].all_done() && s[1].all_done()); ++iter) {
             for (int g = 0; g < kGroups; ++g) {
                 Lanes f, df;
-                newton_terms_of(c, qx[g], qy[g], s[g].t, f, df);
+                poly.terms(point_coef[g], s[g].t, f, df);
                 s[g].step(f, df);
             }
         }
@@ -619,7 +645,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         for (int lane = 0; lane < lanes; ++lane) {
             const size_t i = first + size_t(lane);
             if (!bracket[lane]) {
-                t[i] = nearest_parameter_certified(c, q[i], coef_of(lane), t0[i]);
+                t[i] = nearest_parameter_certified(c, poly, q[i], coef_of(lane), t0[i]);
                 continue;
             }
             certify[count] = changes[lane] != 1;
