@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <memory>
 #include <numeric>
 #include <utility>
 
@@ -158,6 +159,16 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
         if (!(k.data[j] & kWoken) && !complete) woken.push_back(j);
         k.data[j] = 1 | kWoken;
     };
+    // With every set pixel in `live` and none on the raster's edge, each
+    // one's neighbourhood code is computed once and then kept up to date (a
+    // pixel that goes clears its bit in its neighbours' codes) instead of
+    // being read from the raster at every look.
+    const bool cached = complete && interior;
+    std::unique_ptr<uint8_t[]> codes;
+    if (cached) {
+        codes = std::make_unique_for_overwrite<uint8_t[]>(k.data.size());
+        for (auto i : live) codes[size_t(i)] = code_of(i);
+    }
     bool changed = true;
     while (changed) {
         changed = false;
@@ -167,7 +178,7 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
             const uint8_t turned_down = uint8_t(2u << pass);
             for (auto i : live) {
                 if (!k.data[i] || (k.data[i] & turned_down)) continue;
-                const uint8_t c = code_of(i);
+                const uint8_t c = cached ? codes[size_t(i)] : code_of(i);
                 if (!(kThinnable[c] & (1u << pass))) {
                     if (marks) k.data[i] |= turned_down;
                     continue;
@@ -175,8 +186,12 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
                 k.data[i] = 0;
                 changed = true;
                 if (interior) {
-                    for (int d = 0; d < 8; ++d)
-                        if (k.data[i + off[d]]) wake(i + off[d]);
+                    for (int d = 0; d < 8; ++d) {
+                        const int32_t j = i + off[d];
+                        if (!k.data[j]) continue;
+                        wake(j);
+                        if (cached) codes[size_t(j)] &= uint8_t(~(1u << ((d + 4) & 7)));  // i is j's neighbour d + 4
+                    }
                     continue;
                 }
                 const int x = i % w, y = i / w;
