@@ -1503,7 +1503,8 @@ TEST(Runs, NextPixelAgreesWithAPlainScan) {
 TEST(Runs, RunsOfAreTheMaximalRunsOfAPlainScan) {
     // Masks up to 200 wide (the 32-pixel steps end everywhere, and runs
     // cross them), from empty to full, with values other than 1: runs_of
-    // lists, row by row, exactly the maximal runs of set (or unset) pixels.
+    // lists, row by row, exactly the maximal runs of set (or unset) pixels,
+    // and complement_runs of the set ones gives the unset ones.
     std::mt19937 rng(406);
     for (int trial = 0; trial < 300; ++trial) {
         const int w = int(rng() % 201), h = 1 + int(rng() % 4);
@@ -1534,6 +1535,16 @@ TEST(Runs, RunsOfAreTheMaximalRunsOfAPlainScan) {
                 EXPECT_EQ(r.runs[i].x1, truth[i].x1);
             }
             EXPECT_EQ(r.row_begin, begin);
+            if (!set) continue;
+            // The gaps between the set runs are the unset runs.
+            const Runs gaps = complement_runs(r, w), unset = runs_of(m, false);
+            ASSERT_EQ(gaps.runs.size(), unset.runs.size()) << "w " << w;
+            for (size_t i = 0; i < gaps.runs.size(); ++i) {
+                EXPECT_EQ(gaps.runs[i].y, unset.runs[i].y);
+                EXPECT_EQ(gaps.runs[i].x0, unset.runs[i].x0);
+                EXPECT_EQ(gaps.runs[i].x1, unset.runs[i].x1);
+            }
+            EXPECT_EQ(gaps.row_begin, unset.row_begin);
         }
     }
 }

@@ -235,6 +235,36 @@ TEST(Thinning, SimpleTableMatchesDefinitionByRelabelling) {
     }
 }
 
+TEST(Thinning, AxisHolesWithoutBackgroundAreFilledAndFragmentsDropped) {
+    // A square shape with a square hole; its axis: a ring around the hole,
+    // a small closed loop hanging on the ring's corner (nothing but shape
+    // inside it) and a loose fragment: a ring of eight pixels around one
+    // (dropped, its inside must not be filled).
+    Mask shape(40, 40), axis(40, 40);
+    for (int y = 2; y <= 37; ++y)
+        for (int x = 2; x <= 37; ++x) shape.at(x, y) = !(x >= 17 && x <= 22 && y >= 17 && y <= 22);
+    auto outline = [&](int x0, int y0, int x1, int y1) {
+        for (int x = x0; x <= x1; ++x) axis.at(x, y0) = axis.at(x, y1) = 1;
+        for (int y = y0; y <= y1; ++y) axis.at(x0, y) = axis.at(x1, y) = 1;
+    };
+    outline(10, 10, 29, 29);
+    outline(29, 29, 33, 33);
+    outline(4, 4, 6, 6);
+    Mask before = axis;
+    ASSERT_TRUE(fill_axis_holes(shape, 1, axis));
+    for (int y = 4; y <= 6; ++y)
+        for (int x = 4; x <= 6; ++x) EXPECT_EQ(axis.at(x, y), 0) << x << "," << y;
+    for (int y = 30; y <= 32; ++y)
+        for (int x = 30; x <= 32; ++x) EXPECT_EQ(axis.at(x, y), 1) << x << "," << y;
+    // Nothing else changed: the ring's inside (which holds the hole) stays open.
+    int changed = 0;
+    for (size_t i = 0; i < axis.data.size(); ++i) changed += axis.data[i] != before.data[i];
+    EXPECT_EQ(changed, 8 + 9);
+    // With a hole count that does not match, the shortcut is refused.
+    Mask again = before;
+    EXPECT_FALSE(fill_axis_holes(shape, 2, again));
+}
+
 TEST(Thinning, ShortcutKeepsTopologyLikeFullThinning) {
     // On every shared image: the medial-axis shortcut, when it applies, gives
     // the same components and cycles as thinning the whole shape.

@@ -43,6 +43,24 @@ Runs runs_of(const Mask& m, bool set) {
     return r;
 }
 
+Runs complement_runs(const Runs& r, int width) {
+    Runs out;
+    const size_t rows = r.row_begin.empty() ? 0 : r.row_begin.size() - 1;
+    out.row_begin.assign(rows + 1, 0);
+    out.runs.reserve(r.runs.size() + rows);
+    for (size_t y = 0; y < rows; ++y) {
+        out.row_begin[y] = out.runs.size();
+        int next = 0;  // the first column not yet covered
+        for (size_t k = r.row_begin[y]; k < r.row_begin[y + 1]; ++k) {
+            if (r.runs[k].x0 > next) out.runs.push_back({int(y), next, r.runs[k].x0 - 1});
+            next = r.runs[k].x1 + 1;
+        }
+        if (next < width) out.runs.push_back({int(y), next, width - 1});
+    }
+    out.row_begin[rows] = out.runs.size();
+    return out;
+}
+
 std::vector<uint32_t> label_runs(const Runs& r, bool eight_connected) {
     const int reach = eight_connected ? 1 : 0;
     std::vector<uint32_t> parent(r.runs.size());

@@ -109,6 +109,11 @@ struct Runs {
 // The maximal runs of pixels that are nonzero (set = true) or zero (set = false).
 Runs runs_of(const Mask& m, bool set);
 
+// The runs between the given ones in rows of `width` pixels: from the set
+// runs of a mask, its zero runs (what runs_of(m, false) gives), without
+// looking at the pixels again.
+Runs complement_runs(const Runs& r, int width);
+
 // For every run, the index of the first run (in raster order) of its
 // component. Runs of neighbouring rows join when they overlap (4-connectivity)
 // or also when they touch diagonally (8-connectivity).
