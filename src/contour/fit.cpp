@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "geometry/bezier_nearest.hpp"
@@ -57,8 +56,8 @@ public:
             return false;
         return worst_violation(fit_, pts, [&](size_t) { return o_.T; }, true, o_.T).index < 0;
     }
-    // Hands over the current fit (fit() must come before the next use).
-    FittedCurve take() { return std::move(fit_); }
+    // The current fit (valid until the next fit()).
+    const FittedCurve& current() const { return fit_; }
     // The count pixels from index first on (cyclic; first < n, count <= n).
     std::span<const Vec2> pixels(int first, int count) const { return {twice_.data() + first, size_t(count)}; }
 
@@ -114,10 +113,25 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     Fitter fitter(loop, o);
     std::vector<int> knots;  // sorted, cyclic; a span runs from knots[i] to knots[i+1] (or n + knots[0])
     // Spans whose fit was found not to fit (they are not tried again: the
-    // same pixels give the same fit), and the fits of the spans that are
-    // pieces now (kept for the pixels' parameters at the end).
+    // same pixels give the same fit).
     std::unordered_set<uint64_t> misfits;
-    std::unordered_map<uint64_t, FittedCurve> accepted;
+    // The fits of the spans that are pieces now, kept for the pixels'
+    // parameters at the end: by the knot a piece starts at (each knot starts
+    // one), the fit's curve, the span's end and its parameters (in `params`).
+    struct Fit {
+        Bezier bezier;
+        int b = 0;
+        size_t first = 0;
+    };
+    std::vector<Fit> fits;
+    std::vector<int> fit_at(size_t(n), -1);
+    std::vector<double> params;
+    auto keep = [&](int a, int b) {
+        const FittedCurve& f = fitter.current();
+        fit_at[size_t(a)] = int(fits.size());
+        fits.push_back({f.bezier, b, params.size()});
+        params.insert(params.end(), f.t.begin(), f.t.end());
+    };
     // Split: recursive subdivision with an explicit stack, in contour order.
     std::vector<Span> stack{{far, n}, {0, far}};
     while (!stack.empty()) {
@@ -135,7 +149,7 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             }
         }
         knots.push_back(s.a);
-        accepted[span_key(s.a, s.b)] = fitter.take();
+        keep(s.a, s.b);
     }
     // Merge: remove a knot while the merged piece still fits, until stable.
     // A merged span that did not fit, in this phase or when it was split, is
@@ -153,11 +167,8 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             if (!fitter.fits()) {
                 misfits.insert(key);
             } else {
-                int mid = knots[i];
-                if (mid <= a) mid += n;
-                accepted.erase(span_key(a, mid));
-                accepted.erase(span_key(knots[i], b - (mid - knots[i])));
-                accepted[key] = fitter.take();
+                fit_at[size_t(knots[i])] = -1;  // its piece is part of the new one now
+                keep(a, b);
                 knots.erase(knots.begin() + long(i));
                 changed = true;
                 --i;
@@ -173,16 +184,18 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
         ContourPiece p;
         p.first = a;
         p.count = b - a;
-        auto it = accepted.find(span_key(a, b));
-        const FittedCurve& f = it != accepted.end() ? it->second : fitter.fit({a, b});
-        p.bezier = f.bezier;
+        // (A piece's fit is always kept; a fit again is only a safeguard.)
+        const int k = fit_at[size_t(a)];
+        const bool kept = k >= 0 && fits[size_t(k)].b == b;
+        if (!kept) fitter.fit({a, b});
+        p.bezier = kept ? fits[size_t(k)].bezier : fitter.current().bezier;
+        const double* t0 = kept ? params.data() + fits[size_t(k)].first : fitter.current().t.data();
         const int id = int(out.pieces.size());
         // Every pixel after the knot: the parameter of its nearest point.
         const int inner = b - a - 1;
         nearest.resize(size_t(std::max(inner, 0)));
         if (inner > 0)
-            nearest_parameters_near(p.bezier, fitter.pixels(a + 1, inner), std::span(f.t).subspan(1, size_t(inner)),
-                                    nearest);
+            nearest_parameters_near(p.bezier, fitter.pixels(a + 1, inner), std::span(t0 + 1, size_t(inner)), nearest);
         for (int j = a; j < b; ++j) {
             const int at = j < n ? j : j - n;  // j < 2n
             out.piece_of[at] = id;
