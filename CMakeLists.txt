@@ -15,7 +15,9 @@ option(SATINFLOW_BENCH "Build the benchmarks" ON)
 # is built with the sanitizers and with libFuzzer's coverage instrumentation.
 option(SATINFLOW_FUZZ "Build the libFuzzer harnesses (clang; implies SATINFLOW_SANITIZE)" OFF)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# (-Wno-psabi: GCC notes where a vector type is passed differently without
+# AVX or AVX-512; lane types never cross between files built differently.)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-psabi)
 # No fused multiply-adds: every build computes the same bits whatever the
 # instruction set, so the outputs are byte-identical across builds.
 add_compile_options(-ffp-contract=off)
