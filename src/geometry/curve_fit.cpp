@@ -76,8 +76,9 @@ double measure(const Bezier& c, std::span<const Vec2> pts, std::span<const doubl
 // One Newton step towards the nearest point for every interior parameter,
 // t_i - f(t_i) / f'(t_i) with f = (C(t) - p) . C'(t), clamped to [0, 1] (t_i
 // kept where f' is about 0); (x, y) hold the curve points C(t_i). Eight
-// points at a time where it can.
-void newton_steps(const Bezier& c, std::span<const Vec2> pts, const double* x, const double* y,
+// points at a time where it can. Returns whether some interior parameter is
+// below the one before it.
+bool newton_steps(const Bezier& c, std::span<const Vec2> pts, const double* x, const double* y,
                   std::span<const double> t, std::vector<double>& next) {
     const size_t n = pts.size();
     const std::array<Vec2, 4> a = c.power();
@@ -100,9 +101,23 @@ void newton_steps(const Bezier& c, std::span<const Vec2> pts, const double* x, c
     next[0] = t[0];
     next[n - 1] = t[n - 1];
     size_t i = 1;
-    for (; i + 8 < n; i += 8)
-        store8(&next[i], step(load8(&t[i]), load8(x + i), load8(y + i), xs8(&pts[i]), ys8(&pts[i])));
-    for (; i + 1 < n; ++i) next[i] = step(t[i], x[i], y[i], pts[i].x, pts[i].y);
+    // (Each block compared with itself shifted by one, the last parameter
+    // before it in front.)
+    OctMask drops{};
+    Oct last = Oct{} + next[0];
+    for (; i + 8 < n; i += 8) {
+        const Oct r = step(load8(&t[i]), load8(x + i), load8(y + i), xs8(&pts[i]), ys8(&pts[i]));
+        drops |= r < __builtin_shufflevector(last, r, 7, 8, 9, 10, 11, 12, 13, 14);
+        store8(&next[i], r);
+        last = r;
+    }
+    bool drop = false;
+    for (int k = 0; k < 8; ++k) drop = drop || drops[k] != 0;
+    for (; i + 1 < n; ++i) {
+        next[i] = step(t[i], x[i], y[i], pts[i].x, pts[i].y);
+        drop = drop || next[i] < next[i - 1];
+    }
+    return drop;
 }
 
 // Per-thread buffers of the fits, kept between calls.
@@ -166,16 +181,17 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
     std::vector<double>& t2 = sc.t2;
     FittedCurve trial;  // the worst point of a trial fit
     for (int iter = 0; iter < 3 && f.param_error > target; ++iter) {
-        newton_steps(f.bezier, pts, sc.x.data(), sc.y.data(), f.t, t2);
         // Kept nondecreasing, the running maximum in a register, from the
         // first parameter below its predecessor on (before it nothing
         // changes; usually there is none).
-        size_t first_drop = 1;
-        while (first_drop + 1 < n && !(t2[first_drop] < t2[first_drop - 1])) ++first_drop;
-        double running = t2[first_drop - 1];
-        for (size_t i = first_drop; i + 1 < n; ++i) {
-            running = std::max(t2[i], running);
-            t2[i] = running;
+        if (newton_steps(f.bezier, pts, sc.x.data(), sc.y.data(), f.t, t2)) {
+            size_t first_drop = 1;
+            while (first_drop + 1 < n && !(t2[first_drop] < t2[first_drop - 1])) ++first_drop;
+            double running = t2[first_drop - 1];
+            for (size_t i = first_drop; i + 1 < n; ++i) {
+                running = std::max(t2[i], running);
+                t2[i] = running;
+            }
         }
         const Bezier c = fit_cubic(pts, t2);
         const double e = measure(c, pts, t2, sc.trial_x.data(), sc.trial_y.data(), trial);
