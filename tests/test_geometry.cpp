@@ -136,8 +136,8 @@ TEST(BezierFit, DegenerateInputsGiveSegment) {
 // fit_points against a direct evaluation: its parametric error is the
 // largest |p_i - C(t_i)| (Bezier::eval), its worst point the interior point
 // where that is largest, its parameters run from 0 to 1 (without decreasing
-// on a cubic),
-// and the reparameterisation never leaves a fit worse than the first.
+// on a cubic), and the reparameterisation never leaves a fit worse than the
+// first.
 TEST(CurveFit, ErrorAndWorstPointAgreeWithDirectEvaluation) {
     std::mt19937 rng(77);
     int reparameterised = 0;
@@ -190,6 +190,24 @@ TEST(CurveFit, ErrorAndWorstPointAgreeWithDirectEvaluation) {
         reparameterised += f.param_error < first.param_error;
     }
     EXPECT_GT(reparameterised, 50);  // the reparameterisation did run
+}
+
+TEST(CurveFit, FarthestFromFirstAgainstAScan) {
+    // Against the squared distances listed: the first of the farthest, and
+    // the middle when every point is where the first is.
+    std::mt19937 rng(78);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int n = 1 + trial % 40;
+        std::vector<Vec2> pts;
+        for (int i = 0; i < n; ++i) pts.push_back(Vec2{double(rng() % 5), double(rng() % 5)});
+        int truth = -1;
+        double best = 0;
+        for (int i = 1; i < n; ++i)
+            if (norm2(pts[size_t(i)] - pts[0]) > best) best = norm2(pts[size_t(i)] - pts[0]), truth = i;
+        EXPECT_EQ(farthest_from_first(pts), truth < 0 ? n / 2 : truth) << "trial " << trial;
+    }
+    const std::vector<Vec2> same(6, Vec2{2, 3});
+    EXPECT_EQ(farthest_from_first(same), 3);
 }
 
 TEST(BezierFit, IsLeastSquaresOptimal) {

@@ -99,16 +99,7 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     }
 
     // Initial knots: the first pixel and the pixel farthest from it.
-    int far = 0;
-    double far2 = 0;
-    for (int i = 1; i < n; ++i) {
-        const double d2 = norm2(loop[i] - loop[0]);
-        if (d2 > far2) {
-            far = i;
-            far2 = d2;
-        }
-    }
-    if (far == 0) far = n / 2;
+    const int far = farthest_from_first(loop);
 
     Fitter fitter(loop, o);
     std::vector<int> knots;  // sorted, cyclic; a span runs from knots[i] to knots[i+1] (or n + knots[0])

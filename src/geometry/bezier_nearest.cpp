@@ -601,8 +601,13 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
             }
             poly.of_point(qx, qy, point_coef[g]);
         }
+        auto all_done = [&] {
+            bool done = true;
+            for (const auto& group : s) done = done && group.all_done();
+            return done;
+        };
         // (A lane that is done is left as it is by a step.)
-        for (int iter = 0; iter < kNewtonIterations && !(s[0].all_done() && s[1].all_done()); ++iter) {
+        for (int iter = 0; iter < kNewtonIterations && !all_done(); ++iter) {
             for (int g = 0; g < kGroups; ++g) {
                 Lanes f, df;
                 poly.terms(point_coef[g], s[g].t, f, df);

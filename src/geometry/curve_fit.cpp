@@ -206,10 +206,17 @@ void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCur
     }
 }
 
-FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target) {
-    FittedCurve f;
-    fit_points(pts, linear, target, f, false);
-    return f;
+int farthest_from_first(std::span<const Vec2> pts) {
+    int far = 0;
+    double far2 = 0;
+    for (size_t i = 1; i < pts.size(); ++i) {
+        const double d2 = norm2(pts[i] - pts[0]);
+        if (d2 > far2) {
+            far = int(i);
+            far2 = d2;
+        }
+    }
+    return far == 0 ? int(pts.size() / 2) : far;
 }
 
 }  // namespace satinflow

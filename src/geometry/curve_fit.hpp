@@ -25,15 +25,17 @@ struct FittedCurve {
     double worst_distance2 = 0.0;
 };
 
-// `linear`: the straight segment between the end points. Reparameterises
-// (at most 3 times) only while the error is above `target`, and not at all
-// when the first fit misses it by more than four times.
-FittedCurve fit_points(std::span<const Vec2> pts, bool linear, double target);
-
-// The same into f, reusing its buffers. `unit_steps`: consecutive points are
-// exactly one apart (a 4-connected pixel path), so the chord-length
-// parameters are uniform and need no square roots; the result is the same.
+// Into f, reusing its buffers. `linear`: the straight segment between the
+// end points. Reparameterises (at most 3 times) only while the error is
+// above `target`, and not at all when the first fit misses it by more than
+// four times. `unit_steps`: consecutive points are exactly one apart (a
+// 4-connected pixel path), so the chord-length parameters are uniform,
+// i / (n - 1), and need no square roots.
 void fit_points(std::span<const Vec2> pts, bool linear, double target, FittedCurve& f, bool unit_steps);
+
+// Where a closed run of points is first cut: the point farthest from the
+// first (the first of equals), or n / 2 when none is farther than 0.
+int farthest_from_first(std::span<const Vec2> pts);
 
 struct Violation {
     int index = -1;  // the worst interior point, -1 when none exceeds its tolerance

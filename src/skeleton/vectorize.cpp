@@ -39,11 +39,8 @@ std::vector<SkeletonCurve> vectorize_chains(const std::vector<SkeletonChain>& ch
         }
         stack.clear();
         if (chain.loop()) {
-            int far = 0;
-            for (int i = 1; i < n; ++i)
-                if (norm2(loop_pts[size_t(i)] - loop_pts[0]) > norm2(loop_pts[size_t(far)] - loop_pts[0])) far = i;
+            const int far = farthest_from_first(loop_pts);
             loop_pts.push_back(loop_pts[0]);
-            if (far == 0) far = n / 2;
             stack.push_back({far, n});
             stack.push_back({0, far});
         } else {
