@@ -359,6 +359,60 @@ TEST(SkeletonGraph, RebuiltFromTheLastPixelsAfterRemovalsIsTheSame) {
     }
 }
 
+TEST(SkeletonGraph, RebuiltFromTheRemovedPixelsAloneIsTheSame) {
+    // As above, but the rebuild is told which pixels went (some by their
+    // slot in the last build, some by raster index, with pixels that are
+    // still set among them) instead of looking at every slot; and the graph
+    // is compared in its flat form too, chain by chain with its slots.
+    auto r = skeletonize_file((shared_data() / "asolis" / "B.png").string(), default_options());
+    ASSERT_EQ(r.shapes.size(), 1u);
+    const auto& s = r.shapes[0];
+    Mask skel(s.mask.width, s.mask.height);
+    for (auto p : s.skeleton_pixels) skel.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+    GraphWorkspace ws;
+    build_flat_graph(skel, ws);
+    std::mt19937 rng(7);
+    for (int round = 0; round < 6; ++round) {
+        RemovedPixels removed;
+        for (size_t i = 0; i < skel.data.size(); ++i) {
+            if (!skel.data[i]) continue;
+            const bool goes = rng() % 10 < size_t(1 + round);
+            if (goes) skel.data[i] = 0;
+            if (!goes && rng() % 8 != 0) continue;  // a few still set ones are named too
+            if (rng() % 2) {
+                removed.indices.push_back(int32_t(i));
+            } else {
+                const auto at = std::lower_bound(ws.pixels.begin(), ws.pixels.end(), int32_t(i));
+                ASSERT_TRUE(at != ws.pixels.end() && *at == int32_t(i));
+                removed.slots.push_back(int(at - ws.pixels.begin()));
+            }
+        }
+        const SkeletonGraph fresh = build_skeleton_graph(skel);
+        build_flat_graph(skel, ws, true, &removed);
+        const SkeletonGraph reused = expand(ws.graph);
+        ASSERT_EQ(reused.nodes.size(), fresh.nodes.size()) << "round " << round;
+        ASSERT_EQ(reused.chains.size(), fresh.chains.size()) << "round " << round;
+        for (size_t k = 0; k < fresh.nodes.size(); ++k) {
+            EXPECT_EQ(reused.nodes[k].kind, fresh.nodes[k].kind);
+            EXPECT_EQ(reused.nodes[k].pixels, fresh.nodes[k].pixels);
+            EXPECT_EQ(reused.nodes[k].chains, fresh.nodes[k].chains);
+        }
+        for (size_t k = 0; k < fresh.chains.size(); ++k) {
+            EXPECT_EQ(reused.chains[k].pixels, fresh.chains[k].pixels);
+            EXPECT_EQ(reused.chains[k].from, fresh.chains[k].from);
+            EXPECT_EQ(reused.chains[k].to, fresh.chains[k].to);
+            // Each chain pixel's slot is that pixel's in the workspace.
+            const auto& c = ws.graph.chains[k];
+            for (int j = 0; j < c.pixel_count; ++j) {
+                const int slot = ws.graph.chain_slots[size_t(c.first_pixel + j)];
+                const Pixel p = ws.graph.chain_pixels[size_t(c.first_pixel + j)];
+                EXPECT_EQ(ws.pixels[size_t(slot)], p.y * skel.width + p.x);
+            }
+        }
+        EXPECT_GT(fresh.nodes.size() + fresh.chains.size(), 0u) << "round " << round;
+    }
+}
+
 TEST(Skeleton, AuthorsB) {
     auto path = shared_data() / "asolis" / "B.png";
     auto r = skeletonize_file(path.string(), default_options());

@@ -21,21 +21,20 @@ struct PruneStats {
 
 // `skeleton` is thin; `distance2` the squared distance to the background.
 struct GraphWorkspace;
-struct SkeletonGraph;
 
-// `workspace` (optional) is reused by the graph builds of the sweeps.
-// `graph` (optional) receives the graph of the skeleton as it is left (the
-// last sweep builds it anyway).
+// `workspace` (optional) is reused by the graph builds of the sweeps, and
+// holds the graph of the skeleton as it is left (the last sweep builds it
+// anyway): expand(workspace->graph) gives it.
 PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
-                          GraphWorkspace* workspace = nullptr, SkeletonGraph* graph = nullptr);
+                          GraphWorkspace* workspace = nullptr);
 
 // The extra pruning of square ends (thesis 4.3.1), one sweep: at a junction
 // with at least three branches, its two shortest end branches are removed
 // when both satisfy Eq. 3.5 with scale s (the thesis uses sqrt 2).
-// `graph` (optional) holds the graph of the skeleton on entry, which spares
-// building it, and receives the graph of the skeleton as it is left; with
-// both, `workspace` must be the one that graph was built with.
+// A `workspace` that has built a graph must hold the graph of the skeleton
+// as it is on entry (as prune_branches leaves it), which spares building
+// it; it holds the graph of the skeleton as it is left.
 PruneStats prune_square_ends(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
-                             GraphWorkspace* workspace = nullptr, SkeletonGraph* graph = nullptr);
+                             GraphWorkspace* workspace = nullptr);
 
 }  // namespace satinflow

@@ -227,10 +227,9 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     // 4-5. Graph and pruning.
     {
         GraphWorkspace graph_workspace;
-        SkeletonGraph graph;
-        prune_branches(skel, d2, o.s, &graph_workspace, &graph);
-        if (o.square_end_s > 0) prune_square_ends(skel, d2, o.square_end_s, &graph_workspace, &graph);
-        store_skeleton(s, skel, std::move(graph));
+        prune_branches(skel, d2, o.s, &graph_workspace);
+        if (o.square_end_s > 0) prune_square_ends(skel, d2, o.square_end_s, &graph_workspace);
+        store_skeleton(s, skel, expand(graph_workspace.graph));
     }
     count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();

@@ -81,16 +81,27 @@ void scan_pixels(const Mask& s, GraphWorkspace& ws) {
 // After pixels were only removed: the slots of the last scan stay, those
 // whose pixel is gone are no longer alive, and their neighbours forget them.
 // (Slots keep the raster order, gaps and all, so the graph built from them
-// is the one a new scan would give.)
-void drop_removed(const Mask& s, GraphWorkspace& ws) {
+// is the one a new scan would give.) With `removed`, only the slots of those
+// raster indices are looked at (found by bisection: slots are in raster
+// order).
+void drop_removed(const Mask& s, GraphWorkspace& ws, const RemovedPixels* removed) {
     const int n_pixels = int(ws.pixels.size());
     std::vector<int>& gone = ws.gone;
     gone.clear();
-    for (int k = 0; k < n_pixels; ++k) {
+    auto look_at = [&](int k) {
         if (ws.alive[size_t(k)] && !s.data[size_t(ws.pixels[size_t(k)])]) {
             ws.alive[size_t(k)] = 0;
             gone.push_back(k);
         }
+    };
+    if (removed) {
+        for (const int k : removed->slots) look_at(k);
+        for (const int32_t i : removed->indices) {
+            const auto at = std::lower_bound(ws.pixels.begin(), ws.pixels.end(), i);
+            if (at != ws.pixels.end() && *at == i) look_at(int(at - ws.pixels.begin()));
+        }
+    } else {
+        for (int k = 0; k < n_pixels; ++k) look_at(k);
     }
     std::vector<int>& changed = ws.changed;
     changed.clear();
@@ -118,13 +129,17 @@ void drop_removed(const Mask& s, GraphWorkspace& ws) {
 
 }  // namespace
 
-SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, bool only_removed) {
-    SkeletonGraph g;
-    GraphWorkspace local;
-    GraphWorkspace& ws = workspace ? *workspace : local;
-    if (only_removed && ws.has_pixels) drop_removed(s, ws);
+void build_flat_graph(const Mask& s, GraphWorkspace& ws, bool only_removed, const RemovedPixels* removed) {
+    if (only_removed && ws.has_pixels) drop_removed(s, ws, removed);
     else scan_pixels(s, ws);
     ws.has_pixels = true;
+    FlatGraph& g = ws.graph;
+    g.nodes.clear();
+    g.chains.clear();
+    g.node_pixels.clear();
+    g.chain_pixels.clear();
+    g.chain_slots.clear();
+    g.node_chains.clear();
     const int n_pixels = int(ws.pixels.size());
     const std::vector<Pixel>& where = ws.where;
     const std::vector<std::array<int32_t, 8>>& neighbours = ws.neighbours;
@@ -132,12 +147,14 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
     const std::vector<uint8_t>& degree_slot = ws.degree;
     // Per slot: its node (-1 for none; -2 for a slot whose pixel is gone)
     // and whether a walk has passed it (a gone one counts as passed).
-    std::vector<int> node_slot(size_t(n_pixels), -1);
-    std::vector<uint8_t> visited_slot(size_t(n_pixels), 0);
+    std::vector<int>& node_slot = ws.node_slot;
+    std::vector<uint8_t>& visited_slot = ws.visited_slot;
+    node_slot.resize(size_t(n_pixels));
+    visited_slot.resize(size_t(n_pixels));
     for (int k = 0; k < n_pixels; ++k) {
-        if (ws.alive[size_t(k)]) continue;
-        node_slot[size_t(k)] = -2;
-        visited_slot[size_t(k)] = 1;
+        const bool alive = ws.alive[size_t(k)] != 0;
+        node_slot[size_t(k)] = alive ? -1 : -2;
+        visited_slot[size_t(k)] = !alive;
     }
     // Calls f(q) for the neighbours q of slot k, in direction order.
     auto for_neighbours = [&](int k, auto&& f) {
@@ -145,22 +162,37 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             if (q >= 0) f(q);
     };
 
-    // (Room for about as many nodes and chains as the last build had.)
-    g.nodes.reserve(ws.last_nodes);
-    g.chains.reserve(ws.last_chains);
     // Junctions: 8-connected clusters of branch pixels, plus the non-end
-    // pixels all of whose neighbours lie in one cluster.
-    // Every node's pixels also by slot, ascending, node after node
-    // (node_first[id] is where a node's begin, by its id before sorting).
-    std::vector<int> stack, members, node_slots, node_first;
+    // pixels all of whose neighbours lie in one cluster, and end nodes (no
+    // pixel with fewer than two neighbours is in a junction, so the order
+    // in which they are found does not matter). Nodes are numbered as they
+    // are found (their kinds in g.nodes for now),
+    // their slots ascending, node after node, in node_slots (node_first[id]
+    // is where a node's begin).
+    std::vector<int>& stack = ws.stack;
+    std::vector<int>& members = ws.members;
+    std::vector<int>& node_slots = ws.node_slots;
+    std::vector<int>& node_first = ws.node_first;
+    node_slots.clear();
+    node_first.clear();
+    auto add_node = [&](NodeKind kind) {
+        FlatGraph::Node n;
+        n.kind = kind;
+        n.pixel_count = int(members.size());
+        node_first.push_back(int(node_slots.size()));
+        node_slots.insert(node_slots.end(), members.begin(), members.end());
+        g.nodes.push_back(n);
+    };
     for (int i = 0; i < n_pixels; ++i) {
-        if (degree_slot[i] < 3 || node_slot[i] != -1) continue;
-        SkeletonNode n;
-        n.id = int(g.nodes.size());
-        n.kind = NodeKind::branch;
-        n.chains.reserve(4);
+        if (node_slot[i] != -1 || degree_slot[i] == 2) continue;
+        const int id = int(g.nodes.size());
+        node_slot[i] = id;
+        if (degree_slot[i] < 2) {
+            members.assign(1, i);
+            add_node(NodeKind::end);
+            continue;
+        }
         stack.assign(1, i);
-        node_slot[i] = n.id;
         members.clear();
         while (!stack.empty()) {
             int j = stack.back();
@@ -168,7 +200,7 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             members.push_back(j);
             for_neighbours(j, [&](int q) {
                 if (degree_slot[q] >= 3 && node_slot[q] < 0) {
-                    node_slot[q] = n.id;
+                    node_slot[q] = id;
                     stack.push_back(q);
                 }
             });
@@ -177,92 +209,81 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             for_neighbours(members[m], [&](int q) {
                 if (node_slot[q] >= 0 || degree_slot[q] < 2) return;  // an end pixel stays an end
                 bool inside = true;
-                for_neighbours(q, [&](int r) { inside = inside && node_slot[r] == n.id; });
+                for_neighbours(q, [&](int r) { inside = inside && node_slot[r] == id; });
                 if (inside) {
-                    node_slot[q] = n.id;
+                    node_slot[q] = id;
                     members.push_back(q);
                 }
             });
         }
         std::sort(members.begin(), members.end());  // slots sort as raster order
-        for (int j : members) n.pixels.push_back(where[j]);
-        node_first.push_back(int(node_slots.size()));
-        node_slots.insert(node_slots.end(), members.begin(), members.end());
-        g.nodes.push_back(std::move(n));
+        add_node(NodeKind::branch);
     }
-    for (int i = 0; i < n_pixels; ++i) {
-        if (degree_slot[i] > 1 || node_slot[i] != -1) continue;
-        SkeletonNode n;
-        n.id = int(g.nodes.size());
-        n.kind = NodeKind::end;
-        n.chains.reserve(1);
-        n.pixels.push_back(where[i]);
-        node_slot[i] = n.id;
-        node_first.push_back(int(node_slots.size()));
-        node_slots.push_back(i);
-        g.nodes.push_back(std::move(n));
-    }
-    for (auto& n : g.nodes) {
-        Vec2 c;
-        for (auto& p : n.pixels) c += p.vec();
-        n.position = c / double(n.pixels.size());
-    }
-    // Keep the nodes in raster order of their first pixel, whatever their
-    // kind (the order of their first slots).
-    std::vector<int> order(g.nodes.size());
+    // The nodes in raster order of their first pixel, whatever their kind
+    // (the order of their first slots); their pixels in that order.
+    std::vector<std::pair<int, int>>& keyed = ws.keyed;
+    keyed.resize(g.nodes.size());
+    for (size_t k = 0; k < keyed.size(); ++k) keyed[k] = {node_slots[size_t(node_first[k])], int(k)};
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<int>& order = ws.order;  // sorted id -> id as found
+    order.resize(keyed.size());
+    for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
     {
-        std::vector<std::pair<int, int>> keyed(g.nodes.size());
-        for (size_t k = 0; k < keyed.size(); ++k) keyed[k] = {node_slots[size_t(node_first[k])], int(k)};
-        std::sort(keyed.begin(), keyed.end());
-        for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
-        std::vector<SkeletonNode> sorted;
-        sorted.reserve(order.size());
+        std::vector<FlatGraph::Node>& found = ws.found;
+        found.swap(g.nodes);
+        g.nodes.resize(found.size());
         for (size_t k = 0; k < order.size(); ++k) {
-            sorted.push_back(std::move(g.nodes[order[k]]));
-            sorted.back().id = int(k);
+            FlatGraph::Node n = found[size_t(order[k])];
+            const int* slots = node_slots.data() + node_first[size_t(order[k])];
+            n.first_pixel = int(g.node_pixels.size());
+            for (int m = 0; m < n.pixel_count; ++m) {
+                g.node_pixels.push_back(where[size_t(slots[m])]);
+                node_slot[size_t(slots[m])] = int(k);
+            }
+            g.nodes[k] = n;
         }
-        g.nodes = std::move(sorted);
     }
-    // A node's pixels by slot, in the order of its pixels (by its sorted id).
+    // A node's slots, in the order of its pixels (by its sorted id).
     auto slots_of = [&](int id) {
         return std::span<const int>(node_slots.data() + node_first[size_t(order[size_t(id)])],
-                                    g.nodes[size_t(id)].pixels.size());
+                                    size_t(g.nodes[size_t(id)].pixel_count));
     };
-    for (int id = 0; id < int(g.nodes.size()); ++id)
-        for (const int slot : slots_of(id)) node_slot[size_t(slot)] = id;
 
-    // Chains from every node, each walked once.
-    auto add_chain = [&](std::vector<Pixel>&& chain_pixels, int from, int to) {
-        SkeletonChain c;
-        c.id = int(g.chains.size());
+    // Chains from every node, each walked once, their pixels appended to
+    // chain_pixels from `first` on.
+    auto add_chain = [&](int first, int from, int to) {
+        FlatGraph::Chain c;
         c.from = from;
         c.to = to;
-        c.pixels = std::move(chain_pixels);
-        if (from >= 0) {
-            g.nodes[from].chains.push_back(c.id);
-            g.nodes[to].chains.push_back(c.id);
-        }
-        g.chains.push_back(std::move(c));
+        c.first_pixel = first;
+        c.pixel_count = int(g.chain_pixels.size()) - first;
+        g.chains.push_back(c);
     };
-    std::vector<int> starts;
-    std::vector<Pixel> walk;  // the chain being walked
-    for (auto& node : g.nodes) {
-        const int from = node.id;
+    auto push = [&](int slot) {
+        g.chain_pixels.push_back(where[size_t(slot)]);
+        g.chain_slots.push_back(slot);
+    };
+    std::vector<int>& starts = ws.starts;
+    for (int from = 0; from < int(g.nodes.size()); ++from) {
         const std::span<const int> slots = slots_of(from);
-        for (size_t np = 0; np < node.pixels.size(); ++np) {
-            const Pixel a_pixel = node.pixels[np];
+        for (size_t np = 0; np < slots.size(); ++np) {
             const int a = slots[np];
             starts.clear();
             for_neighbours(a, [&](int q) { if (node_slot[q] != from) starts.push_back(q); });
             for (int q : starts) {
+                const int first = int(g.chain_pixels.size());
                 if (node_slot[q] >= 0) {
                     // Two nodes side by side: one chain, made from the lower id.
-                    if (from < node_slot[q]) add_chain({a_pixel, where[q]}, from, node_slot[q]);
+                    if (from < node_slot[q]) {
+                        push(a);
+                        push(q);
+                        add_chain(first, from, node_slot[q]);
+                    }
                     continue;
                 }
                 if (visited_slot[q]) continue;
-                std::vector<Pixel>& chain = walk;  // copied out at its exact size
-                chain.assign({a_pixel, where[q]});
+                push(a);
+                push(q);
                 visited_slot[q] = 1;
                 int prev = a, cur = q;
                 while (node_slot[cur] < 0) {
@@ -275,19 +296,42 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
                         if (visited_slot[next]) break;
                         visited_slot[next] = 1;
                     }
-                    chain.push_back(where[next]);
+                    push(next);
                     prev = cur;
                     cur = next;
                 }
-                if (node_slot[cur] >= 0) add_chain(std::vector<Pixel>(chain), from, node_slot[cur]);
+                if (node_slot[cur] >= 0) add_chain(first, from, node_slot[cur]);
+                else {
+                    g.chain_pixels.resize(size_t(first));
+                    g.chain_slots.resize(size_t(first));
+                }
             }
+        }
+    }
+    // Every node's chains, in the order of the chains (a loop through a node
+    // counts twice).
+    for (const auto& c : g.chains) {
+        ++g.nodes[size_t(c.from)].chain_count;
+        ++g.nodes[size_t(c.to)].chain_count;
+    }
+    int next_chain = 0;
+    for (auto& n : g.nodes) {
+        n.first_chain = next_chain;
+        next_chain += n.chain_count;
+        n.chain_count = 0;
+    }
+    g.node_chains.resize(size_t(next_chain));
+    for (int id = 0; id < int(g.chains.size()); ++id) {
+        for (const int end : {g.chains[size_t(id)].from, g.chains[size_t(id)].to}) {
+            auto& n = g.nodes[size_t(end)];
+            g.node_chains[size_t(n.first_chain + n.chain_count++)] = id;
         }
     }
     // Pure loops: what is left.
     for (int i = 0; i < n_pixels; ++i) {
         if (visited_slot[i] || node_slot[i] >= 0) continue;
-        std::vector<Pixel>& loop = walk;
-        loop.assign({where[i]});
+        const int first = int(g.chain_pixels.size());
+        push(i);
         visited_slot[i] = 1;
         int prev = -1, cur = i;
         while (true) {
@@ -297,15 +341,48 @@ SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, boo
             });
             if (next < 0) break;
             visited_slot[next] = 1;
-            loop.push_back(where[next]);
+            push(next);
             prev = cur;
             cur = next;
         }
-        add_chain(std::vector<Pixel>(loop), -1, -1);
+        add_chain(first, -1, -1);
     }
-    ws.last_nodes = g.nodes.size();
-    ws.last_chains = g.chains.size();
+}
+
+SkeletonGraph expand(const FlatGraph& f) {
+    SkeletonGraph g;
+    g.nodes.resize(f.nodes.size());
+    for (size_t k = 0; k < f.nodes.size(); ++k) {
+        const auto& from = f.nodes[k];
+        SkeletonNode& n = g.nodes[k];
+        n.id = int(k);
+        n.kind = from.kind;
+        const auto pixels = f.pixels(from);
+        n.pixels.assign(pixels.begin(), pixels.end());
+        Vec2 c;
+        for (auto& p : n.pixels) c += p.vec();
+        n.position = c / double(n.pixels.size());
+        const auto chains = f.chains_of(from);
+        n.chains.assign(chains.begin(), chains.end());
+    }
+    g.chains.resize(f.chains.size());
+    for (size_t k = 0; k < f.chains.size(); ++k) {
+        const auto& from = f.chains[k];
+        SkeletonChain& c = g.chains[k];
+        c.id = int(k);
+        c.from = from.from;
+        c.to = from.to;
+        const auto pixels = f.pixels(from);
+        c.pixels.assign(pixels.begin(), pixels.end());
+    }
     return g;
+}
+
+SkeletonGraph build_skeleton_graph(const Mask& s, GraphWorkspace* workspace, bool only_removed) {
+    GraphWorkspace local;
+    GraphWorkspace& ws = workspace ? *workspace : local;
+    build_flat_graph(s, ws, only_removed);
+    return expand(ws.graph);
 }
 
 }  // namespace satinflow

@@ -120,8 +120,9 @@ namespace {
 
 // The rounds of thin_to_one_pixel over the pixels `live`. `complete`: live
 // holds every set pixel of k (sorted), so the pixels of a next round can be
-// picked from it by a flag instead of being sorted.
-void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
+// picked from it by a flag instead of being sorted. `removed` (optional)
+// receives the index of every pixel removed.
+void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete, std::vector<int32_t>* removed = nullptr) {
     const int w = k.width, h = k.height;
     // Directional passes (north, south, east, west borders in turn) that
     // remove simple pixels with two or more neighbours, until stable. One side
@@ -185,6 +186,7 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete) {
                 }
                 k.data[i] = 0;
                 changed = true;
+                if (removed) removed->push_back(i);
                 if (interior) {
                     for (int d = 0; d < 8; ++d) {
                         const int32_t j = i + off[d];
@@ -238,7 +240,9 @@ void thin_to_one_pixel(Mask& k) {
     thin_rounds(k, std::move(all), true);
 }
 
-void thin_to_one_pixel(Mask& k, std::vector<int32_t> live) { thin_rounds(k, std::move(live), false); }
+void thin_to_one_pixel(Mask& k, std::vector<int32_t> live, std::vector<int32_t>* removed) {
+    thin_rounds(k, std::move(live), false, removed);
+}
 
 Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,
                    int shape_holes) {

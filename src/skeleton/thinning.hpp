@@ -30,8 +30,9 @@ int neighbour_count(uint8_t code);
 // wide (the second phase of thin_skeleton).
 void thin_to_one_pixel(Mask& m);
 // The same, looking only at the given pixel indices (and at the neighbours of
-// the pixels it removes): for a skeleton changed in a few places.
-void thin_to_one_pixel(Mask& m, std::vector<int32_t> pixels);
+// the pixels it removes): for a skeleton changed in a few places. `removed`
+// (optional) receives the indices of the pixels it removes.
+void thin_to_one_pixel(Mask& m, std::vector<int32_t> pixels, std::vector<int32_t>* removed = nullptr);
 
 // `distance2` is the squared distance to the background of every pixel.
 // With `shape_holes` >= 0 (the shape's number of holes), the medial axis is
