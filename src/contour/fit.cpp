@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
-#include <unordered_set>
 
 #include "geometry/bezier_nearest.hpp"
 #include "geometry/curve_fit.hpp"
@@ -75,6 +74,42 @@ private:
 
 uint64_t span_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
 
+// A set of span keys (never 0: a span's end is after its start), open
+// addressing in one array: no allocation an entry, as a node-based set
+// would make.
+class SpanSet {
+public:
+    bool contains(uint64_t key) const {
+        if (slots_.empty()) return false;
+        for (size_t i = slot_of(key);; i = (i + 1) & (slots_.size() - 1)) {
+            if (slots_[i] == key) return true;
+            if (slots_[i] == 0) return false;
+        }
+    }
+    void insert(uint64_t key) {
+        if (2 * (count_ + 1) > slots_.size()) grow();
+        size_t i = slot_of(key);
+        for (; slots_[i] != 0; i = (i + 1) & (slots_.size() - 1))
+            if (slots_[i] == key) return;
+        slots_[i] = key;
+        ++count_;
+    }
+
+private:
+    size_t slot_of(uint64_t key) const {
+        return size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & (slots_.size() - 1);
+    }
+    void grow() {
+        std::vector<uint64_t> old = std::move(slots_);
+        slots_.assign(std::max<size_t>(64, 2 * old.size()), 0);
+        count_ = 0;
+        for (const uint64_t key : old)
+            if (key != 0) insert(key);
+    }
+    std::vector<uint64_t> slots_;  // a power of two of them, 0 for none
+    size_t count_ = 0;
+};
+
 }  // namespace
 
 double max_distance(const Bezier& c, const std::vector<Vec2>& pts) {
@@ -105,7 +140,7 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     std::vector<int> knots;  // sorted, cyclic; a span runs from knots[i] to knots[i+1] (or n + knots[0])
     // Spans whose fit was found not to fit (they are not tried again: the
     // same pixels give the same fit).
-    std::unordered_set<uint64_t> misfits;
+    SpanSet misfits;
     // The fits of the spans that are pieces now, kept for the pixels'
     // parameters at the end: by the knot a piece starts at (each knot starts
     // one), the fit's curve, the span's end and its parameters (in `params`).
@@ -117,6 +152,10 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     std::vector<Fit> fits;
     std::vector<int> fit_at(size_t(n), -1);
     std::vector<double> params;
+    // (Room for the leaves of the split and about as many merges.)
+    fits.reserve(64);
+    knots.reserve(64);
+    params.reserve(size_t(2 * n));
     auto keep = [&](int a, int b) {
         const FittedCurve& f = fitter.current();
         fit_at[size_t(a)] = int(fits.size());
@@ -153,7 +192,7 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
             int a = knots[prev], b = knots[next];
             if (b <= a) b += n;
             const uint64_t key = span_key(a, b);
-            if (misfits.count(key)) continue;
+            if (misfits.contains(key)) continue;
             fitter.fit({a, b});
             if (!fitter.fits()) {
                 misfits.insert(key);
@@ -168,7 +207,9 @@ ContourFit fit_closed_contour(const std::vector<Vec2>& loop, const ContourFitOpt
     }
     std::sort(knots.begin(), knots.end());
 
+    out.pieces.reserve(knots.size());
     std::vector<double> nearest;
+    nearest.reserve(size_t(n));
     for (size_t i = 0; i < knots.size(); ++i) {
         int a = knots[i];
         int b = i + 1 < knots.size() ? knots[i + 1] : knots[0] + n;

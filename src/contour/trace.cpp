@@ -26,9 +26,10 @@ constexpr int kRightX[4] = {0, -1, -1, 0}, kRightY[4] = {0, 0, -1, -1};
 // Walks one contour from the east-going edge above pixel (sx, sy); marks the
 // pixels whose top edge it walked east along. `Framed`: no shape pixel on the
 // mask's edge, so every pixel next to a corner of the walk is inside it.
+// The pixels go into `out` (a buffer reused from contour to contour).
 template <bool Framed>
-std::vector<Pixel> follow(const Mask& m, int sx, int sy, int sd, std::vector<uint8_t>& top_done) {
-    std::vector<Pixel> out;
+void follow(const Mask& m, int sx, int sy, int sd, std::vector<uint8_t>& top_done, std::vector<Pixel>& out) {
+    out.clear();
     auto push = [&](Pixel p) {
         if (out.empty() || !(out.back() == p)) out.push_back(p);
     };
@@ -54,7 +55,6 @@ std::vector<Pixel> follow(const Mask& m, int sx, int sy, int sd, std::vector<uin
         cy = ny;
     } while (!(cx == sx && cy == sy && d == sd));
     if (out.size() > 1 && out.front() == out.back()) out.pop_back();
-    return out;
 }
 
 }  // namespace
@@ -66,6 +66,7 @@ std::vector<TracedContour> trace_contours(const Mask& m) {
     // contour, since the crop has background all around.
     std::vector<uint8_t> top_done(m.data.size(), 0);
     std::vector<TracedContour> out;
+    std::vector<Pixel> walk;  // the contour being walked, copied out at its size
     const bool framed = edge_is_clear(m);
     for (int y = 1; y < m.height; ++y) {
         const uint8_t* row = m.data.data() + size_t(y) * m.width;
@@ -77,7 +78,9 @@ std::vector<TracedContour> trace_contours(const Mask& m) {
                 if (top_done[size_t(y) * m.width + x]) return;
                 TracedContour c;
                 c.hole = !out.empty();
-                c.pixels = framed ? follow<true>(m, x, y, 0, top_done) : follow<false>(m, x, y, 0, top_done);
+                if (framed) follow<true>(m, x, y, 0, top_done, walk);
+                else follow<false>(m, x, y, 0, top_done, walk);
+                c.pixels.assign(walk.begin(), walk.end());
                 out.push_back(std::move(c));
             },
             above);

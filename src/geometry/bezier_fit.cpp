@@ -10,19 +10,24 @@
 
 namespace satinflow {
 
-std::vector<double> chord_parameters(std::span<const Vec2> pts) {
+void chord_parameters(std::span<const Vec2> pts, std::vector<double>& t) {
     const std::size_t n = pts.size();
-    std::vector<double> t(n, 0.0);
-    if (n < 2) return t;
+    t.assign(n, 0.0);
+    if (n < 2) return;
     for (std::size_t i = 1; i < n; ++i) t[i] = t[i - 1] + distance(pts[i - 1], pts[i]);
     const double total = t.back();
     if (!(total > 0.0) || !std::isfinite(total)) {
         // All points coincide (or the input is not finite): uniform spacing.
         for (std::size_t i = 0; i < n; ++i) t[i] = double(i) / double(n - 1);
-        return t;
+        return;
     }
     for (std::size_t i = 1; i + 1 < n; ++i) t[i] /= total;
     t.back() = 1.0;
+}
+
+std::vector<double> chord_parameters(std::span<const Vec2> pts) {
+    std::vector<double> t;
+    chord_parameters(pts, t);
     return t;
 }
 

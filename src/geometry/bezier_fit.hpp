@@ -12,6 +12,8 @@ namespace satinflow {
 
 // Chord-length parameters of points in [0, 1].
 std::vector<double> chord_parameters(std::span<const Vec2> pts);
+// The same, into t (its storage reused).
+void chord_parameters(std::span<const Vec2> pts, std::vector<double>& t);
 
 // Fit with the given parameters t (same size as pts, t[0] = 0, t.back() = 1).
 // Degenerate systems (fewer than 3 points, collinear parameters) fall back to

@@ -135,7 +135,7 @@ Scratch& scratch() {
 void start_parameters(std::span<const Vec2> pts, bool unit_steps, std::vector<double>& t) {
     const size_t n = pts.size();
     if (!unit_steps || n < 2) {
-        t = chord_parameters(pts);
+        chord_parameters(pts, t);
         return;
     }
     t.resize(n);

@@ -83,6 +83,7 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
     std::vector<int> slot(shape.boundary_curves.size(), -1);
     const RowDivider rows(uint32_t(std::max(w, 1)));
     std::vector<std::pair<int, BoundaryMapping>> open;
+    std::vector<std::pair<int, BoundaryMapping>> ranges;  // every curve's, in curve order
     for (const auto& sc : shape.curves) {
         const auto& chain = shape.chains[sc.chain];
         auto& samples = shape.mapping[sc.id];
@@ -193,13 +194,16 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
             }
             samples.push_back(ms);
         }
-        // Skeleton curves come in id order, so every list stays sorted by it.
-        for (auto& [bc, bm] : open) {
-            shape.boundary_mapping[bc].push_back(bm);
-            slot[bc] = -1;
-        }
+        for (auto& [bc, bm] : open) slot[bc] = -1;
+        ranges.insert(ranges.end(), open.begin(), open.end());
         open.clear();
     }
+    // Skeleton curves came in id order, so every list is sorted by it; each
+    // list is made at its size.
+    std::vector<int> count(shape.boundary_curves.size(), 0);
+    for (const auto& r : ranges) ++count[size_t(r.first)];
+    for (size_t bc = 0; bc < count.size(); ++bc) shape.boundary_mapping[bc].reserve(size_t(count[bc]));
+    for (const auto& [bc, bm] : ranges) shape.boundary_mapping[size_t(bc)].push_back(bm);
 }
 
 }  // namespace satinflow
