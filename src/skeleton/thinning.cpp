@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstring>
 #include <memory>
 #include <numeric>
@@ -169,6 +170,46 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete, std::vector<
     if (cached) {
         codes = std::make_unique_for_overwrite<uint8_t[]>(k.data.size());
         for (auto i : live) codes[size_t(i)] = code_of(i);
+    }
+    if (cached) {
+        // The same rounds, in a loop of their own: the codes say which
+        // neighbours are set (only they are woken, and lose the pixel from
+        // their codes), and the next round's pixels are the woken ones of
+        // `all`, in its order.
+        uint8_t* data = k.data.data();
+        for (bool changed = true; changed;) {
+            changed = false;
+            for (int pass = 0; pass < 4; ++pass) {
+                const uint8_t turned_down = uint8_t(2u << pass), rule = uint8_t(1u << pass);
+                for (const int32_t i : live) {
+                    const uint8_t v = data[i];
+                    if (!v || (v & turned_down)) continue;
+                    const uint8_t c = codes[size_t(i)];
+                    if (!(kThinnable[c] & rule)) {
+                        data[i] = v | turned_down;
+                        continue;
+                    }
+                    data[i] = 0;
+                    changed = true;
+                    if (removed) removed->push_back(i);
+                    for (unsigned m = c; m != 0; m &= m - 1) {
+                        const int d = std::countr_zero(m);
+                        const int32_t j = i + off[d];
+                        data[j] = 1 | kWoken;
+                        codes[size_t(j)] &= uint8_t(~(1u << ((d + 4) & 7)));  // i is j's neighbour d + 4
+                    }
+                }
+            }
+            if (!changed) break;
+            live.clear();
+            for (const int32_t i : all)
+                if (data[i] & kWoken) {
+                    data[i] &= uint8_t(~kWoken);
+                    live.push_back(i);
+                }
+        }
+        for (const int32_t i : all) data[i] = data[i] ? 1 : 0;
+        return;
     }
     bool changed = true;
     while (changed) {
