@@ -265,6 +265,39 @@ TEST(Thinning, AxisHolesWithoutBackgroundAreFilledAndFragmentsDropped) {
     EXPECT_FALSE(fill_axis_holes(shape, 2, again));
 }
 
+TEST(Thinning, WholeMaskAndListOfItsPixelsGiveTheSame) {
+    // thin_to_one_pixel(m) looks at every set pixel (with cached codes when
+    // no pixel is on the edge); given the same pixels as a list (shuffled,
+    // some twice) it takes the path of a few changed places. Both remove
+    // the same pixels; the result is one pixel wide.
+    std::mt19937 rng(41);
+    for (unsigned seed = 0; seed < 300; ++seed) {
+        const int w = 3 + int(rng() % 60), h = 3 + int(rng() % 40);
+        Mask m = random_mask(w, h, 0.35 + 0.6 * double(rng() % 100) / 100.0, seed);
+        if (seed % 2 == 0) {
+            // A frame of background (the cached case).
+            for (int x = 0; x < w; ++x) m.at(x, 0) = m.at(x, h - 1) = 0;
+            for (int y = 0; y < h; ++y) m.at(0, y) = m.at(w - 1, y) = 0;
+        }
+        std::vector<int32_t> pixels;
+        for (int32_t i = 0; i < int32_t(m.data.size()); ++i)
+            if (m.data[size_t(i)]) pixels.push_back(i);
+        for (size_t k = 0; k < pixels.size() / 5; ++k) pixels.push_back(pixels[k]);
+        std::shuffle(pixels.begin(), pixels.end(), rng);
+        Mask whole = m, listed = m;
+        thin_to_one_pixel(whole);
+        thin_to_one_pixel(listed, pixels);
+        ASSERT_EQ(whole.data, listed.data) << "seed " << seed;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (!whole.at(x, y)) continue;
+                const uint8_t c = neighbourhood(whole, x, y);
+                const bool border = !(c & 1) || !(c & 4) || !(c & 16) || !(c & 64);  // E, N, W or S background
+                EXPECT_FALSE(border && is_simple(c) && neighbour_count(c) >= 2) << "seed " << seed;
+            }
+    }
+}
+
 TEST(Thinning, ShortcutKeepsTopologyLikeFullThinning) {
     // On every shared image: the medial-axis shortcut, when it applies, gives
     // the same components and cycles as thinning the whole shape.
