@@ -36,21 +36,10 @@ std::optional<EndBranch> end_branch(const FlatGraph& g, int chain, const std::ve
     return EndBranch{chain, end_first ? c.to : c.from, distance(ep.vec(), bp.vec()) <= s * r};
 }
 
-// Removes a branch's pixels outside its junction, noting the pixels whose
-// neighbourhood changed (only they can stop being thin) and those removed.
-void remove_branch(Mask& skel, const FlatGraph& g, int chain, int junction, std::vector<int32_t>& touched,
+// Removes a branch's pixels outside its junction, noting them.
+void remove_branch(Mask& skel, const FlatGraph& g, int chain, int junction, std::vector<Pixel>& gone,
                    RemovedPixels& removed) {
-    const int w = skel.width;
-    auto touch = [&](Pixel q) {
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int x = q.x + dx, y = q.y + dy;
-                if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
-                    touched.push_back(y * w + x);
-            }
-    };
     const std::span<const Pixel> junction_pixels = g.pixels(g.nodes[size_t(junction)]);
-    for (auto& q : junction_pixels) touch(q);
     const FlatGraph::Chain& c = g.chains[size_t(chain)];
     for (int k = 0; k < c.pixel_count; ++k) {
         const Pixel p = g.chain_pixels[size_t(c.first_pixel + k)];
@@ -58,9 +47,24 @@ void remove_branch(Mask& skel, const FlatGraph& g, int chain, int junction, std:
         for (auto& q : junction_pixels) in_junction = in_junction || q == p;
         if (in_junction) continue;
         skel.at(p.x, p.y) = 0;
+        gone.push_back(p);
         removed.slots.push_back(g.chain_slots[size_t(c.first_pixel + k)]);
-        touch(p);
     }
+}
+
+// The pixels whose neighbourhood changed when `gone` went: their neighbours
+// that are still set. Only they can stop being thin (every other pixel was
+// looked at by the last thinning with the neighbourhood it still has).
+std::vector<int32_t> changed_neighbourhoods(const Mask& skel, const std::vector<Pixel>& gone) {
+    std::vector<int32_t> out;
+    for (const Pixel q : gone)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = q.x + dx, y = q.y + dy;
+                if (x >= 0 && y >= 0 && x < skel.width && y < skel.height && skel.at(x, y))
+                    out.push_back(y * skel.width + x);
+            }
+    return out;
 }
 
 // The end branches of g that `take` accepts, by junction (ascending), each
@@ -85,7 +89,7 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     GraphWorkspace& ws = workspace ? *workspace : local;
     std::vector<EndBranch> candidates;
     std::vector<int> cand;
-    std::vector<int32_t> touched;
+    std::vector<Pixel> gone;
     RemovedPixels removed;
     for (bool first = true;; first = false) {
         // Sweeps only remove pixels: after the first, only those of the
@@ -96,7 +100,7 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
         end_branches_by_junction(g, distance2, w, s, [](const EndBranch& eb) { return eb.short_enough; },
                                  candidates);
         int removed_branches = 0;
-        touched.clear();
+        gone.clear();
         removed.clear();
         for (size_t k = 0; k < candidates.size();) {
             const int j = candidates[k].junction;
@@ -115,14 +119,14 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
                 cand.erase(cand.begin(), cand.begin() + std::min<size_t>(2, cand.size()));
             }
             for (int cid : cand) {
-                remove_branch(skel, g, cid, j, touched, removed);
+                remove_branch(skel, g, cid, j, gone, removed);
                 ++removed_branches;
             }
         }
         ++st.sweeps;
         if (removed_branches == 0) break;
         st.branches_removed += removed_branches;
-        thin_to_one_pixel(skel, std::move(touched), &removed.indices);
+        thin_to_one_pixel(skel, changed_neighbourhoods(skel, gone), &removed.indices);
     }
     return st;
 }
@@ -137,7 +141,7 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
     const FlatGraph& g = ws.graph;
     std::vector<EndBranch> branches;
     end_branches_by_junction(g, distance2, skel.width, s, [](const EndBranch&) { return true; }, branches);
-    std::vector<int32_t> touched;
+    std::vector<Pixel> gone;
     RemovedPixels removed;
     std::vector<EndBranch> eb;
     for (size_t k = 0; k < branches.size();) {
@@ -152,12 +156,12 @@ PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, 
         });
         if (!eb[0].short_enough || !eb[1].short_enough) continue;
         for (int b = 0; b < 2; ++b) {
-            remove_branch(skel, g, eb[size_t(b)].chain, j, touched, removed);
+            remove_branch(skel, g, eb[size_t(b)].chain, j, gone, removed);
             ++st.branches_removed;
         }
     }
     if (st.branches_removed > 0) {
-        thin_to_one_pixel(skel, std::move(touched), &removed.indices);
+        thin_to_one_pixel(skel, changed_neighbourhoods(skel, gone), &removed.indices);
         build_flat_graph(skel, ws, true, &removed);
     }
     return st;
