@@ -60,8 +60,9 @@ void append_pixels(const Mask& m, Pixel origin, std::vector<Pixel>& out) {
 // 4-connected holes, Euler = pixels - adjacent pairs (8-adjacency) +
 // triangles - full 2 x 2 blocks, counted over the 2 x 2 windows that hold a
 // skeleton pixel. (Cycles inside a junction's pixel cluster are counted too,
-// which the graph alone would miss.) Costs nothing per crop pixel.
-void count_topology(ShapeSkeleton& s, const Mask& skel) {
+// which the graph alone would miss.) Costs nothing per crop pixel: the
+// neighbourhoods come from the workspace of the last graph build.
+void count_topology(ShapeSkeleton& s, const GraphWorkspace& graph) {
     std::vector<int> parent(s.nodes.size());
     for (size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
     auto find = [&](int a) {
@@ -108,9 +109,15 @@ void count_topology(ShapeSkeleton& s, const Mask& skel) {
         }
         return t;
     }();
+    // The neighbourhood codes from the last graph build's neighbours (the
+    // skeleton's pixels and theirs, without the raster).
     int64_t euler = 0;
-    for (const Pixel& g : s.skeleton_pixels)
-        euler += kEulerShare[neighbourhood(skel, g.x - s.origin.x, g.y - s.origin.y)];
+    for (size_t k = 0; k < graph.pixels.size(); ++k) {
+        if (!graph.alive[k]) continue;
+        unsigned code = 0;
+        for (int d = 0; d < 8; ++d) code |= unsigned(graph.neighbours[k][size_t(d)] >= 0) << d;
+        euler += kEulerShare[code];
+    }
     s.cycles = s.components - int(euler);
 }
 
@@ -157,8 +164,10 @@ void fit_boundaries(ShapeSkeleton& s, const SkeletonOptions& o, std::vector<int3
 }
 
 // The pruned skeleton's graph and pixels, in working-image coordinates, and
-// the end and branch point counts.
-void store_skeleton(ShapeSkeleton& s, const Mask& skel, SkeletonGraph g) {
+// the end and branch point counts, from the workspace of the last graph
+// build (its live slots are the skeleton's pixels in raster order).
+void store_skeleton(ShapeSkeleton& s, const GraphWorkspace& ws) {
+    SkeletonGraph g = expand(ws.graph);
     for (auto& n : g.nodes) {
         for (auto& p : n.pixels) p = shift(p, s.origin);
         n.position = n.position + s.origin.vec();
@@ -167,7 +176,9 @@ void store_skeleton(ShapeSkeleton& s, const Mask& skel, SkeletonGraph g) {
         for (auto& p : c.pixels) p = shift(p, s.origin);
     s.nodes = std::move(g.nodes);
     s.chains = std::move(g.chains);
-    append_pixels(skel, s.origin, s.skeleton_pixels);
+    s.skeleton_pixels.reserve(ws.pixels.size());
+    for (size_t k = 0; k < ws.pixels.size(); ++k)
+        if (ws.alive[k]) s.skeleton_pixels.push_back(shift(ws.where[k], s.origin));
     for (auto& n : s.nodes) {
         if (n.chains.empty()) continue;
         if (n.kind == NodeKind::end) ++s.end_points;
@@ -229,9 +240,9 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
         GraphWorkspace graph_workspace;
         prune_branches(skel, d2, o.s, &graph_workspace);
         if (o.square_end_s > 0) prune_square_ends(skel, d2, o.square_end_s, &graph_workspace);
-        store_skeleton(s, skel, expand(graph_workspace.graph));
+        store_skeleton(s, graph_workspace);
+        count_topology(s, graph_workspace);
     }
-    count_topology(s, skel);
     s.skeleton_vanished = s.chains.empty();
     s.reconstruction_error = reconstruction_error(crop, chain_order(s), d2);
     skel = Mask();
