@@ -622,42 +622,100 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         }
         count = 0;
     };
-    Lanes coef_lanes[6];
-    auto coef_of = [&](int lane) {
-        std::array<double, 6> coef;
-        for (int k = 0; k < 6; ++k) coef[size_t(k)] = coef_lanes[k][lane];
-        return coef;
-    };
-    for (size_t first = 0; first < q.size(); first += kLanes) {
-        const int lanes = int(std::min<size_t>(kLanes, q.size() - first));
-        Lanes qx{}, qy{};
-        for (int k = 0; k < lanes; ++k) {
-            qx[k] = q[first + size_t(k)].x;
-            qy[k] = q[first + size_t(k)].y;
+    // A block of points: its lanes' condition coefficients, the bracket
+    // f(0) < 0 < f(1) and single_minimum's sign count, lane by lane (a
+    // change where a coefficient's sign differs from the one before it, or
+    // where it is 0).
+    struct Block {
+        Lanes qx{}, qy{}, coef[6];
+        LaneMask bracket, changes;
+        std::array<double, 6> coef_of(int lane) const {
+            std::array<double, 6> out;
+            for (int k = 0; k < 6; ++k) out[size_t(k)] = coef[k][lane];
+            return out;
         }
-        nearest_conditions_of(c, qx, qy, coef_lanes);
-        // The bracket f(0) < 0 < f(1) and single_minimum's sign count, lane
-        // by lane: a change where a coefficient's sign differs from the one
-        // before it, or where it is 0.
+    };
+    auto block_of = [&](size_t first, int lanes, Block& b) {
+        for (int k = 0; k < lanes; ++k) {
+            b.qx[k] = q[first + size_t(k)].x;
+            b.qy[k] = q[first + size_t(k)].y;
+        }
+        nearest_conditions_of(c, b.qx, b.qy, b.coef);
         const Lanes zero{};
-        const LaneMask bracket = (coef_lanes[0] < zero) & (coef_lanes[5] > zero);
-        LaneMask changes{}, positive = coef_lanes[0] > zero;
+        b.bracket = (b.coef[0] < zero) & (b.coef[5] > zero);
+        LaneMask changes{}, positive = b.coef[0] > zero;
         for (int k = 1; k < 6; ++k) {
-            const LaneMask next = coef_lanes[k] > zero;
-            changes -= (next != positive) | (coef_lanes[k] == zero);  // a mask is -1 where true
+            const LaneMask next = b.coef[k] > zero;
+            changes -= (next != positive) | (b.coef[k] == zero);  // a mask is -1 where true
             positive = next;
         }
+        b.changes = changes;
+    };
+    auto all_lanes = [](LaneMask m) {
+        bool all = true;
+        for (int k = 0; k < kLanes; ++k) all = all && m[k] != 0;
+        return all;
+    };
+    // Point by point: the ones without the bracket at once, the others
+    // queued for run().
+    auto queue = [&](size_t first, int lanes, const Block& b) {
         for (int lane = 0; lane < lanes; ++lane) {
             const size_t i = first + size_t(lane);
-            if (!bracket[lane]) {
-                t[i] = nearest_parameter_certified(c, poly, q[i], coef_of(lane), t0[i]);
+            if (!b.bracket[lane]) {
+                t[i] = nearest_parameter_certified(c, poly, q[i], b.coef_of(lane), t0[i]);
                 continue;
             }
-            certify[count] = changes[lane] != 1;
-            if (certify[count]) pending_coef[count] = coef_of(lane);
+            certify[count] = b.changes[lane] != 1;
+            if (certify[count]) pending_coef[count] = b.coef_of(lane);
             pending[count++] = i;
             if (count == kPending) run();
         }
+    };
+    size_t first = 0;
+    Block blocks[kGroups];
+    // Groups of full blocks whose every point has the bracket (nearly all):
+    // their lanes go through Newton's method as they are, without the queue.
+    for (; first + kPending <= q.size(); first += kPending) {
+        bool direct = true;
+        for (int g = 0; g < kGroups; ++g) {
+            block_of(first + size_t(g * kLanes), kLanes, blocks[g]);
+            direct = direct && all_lanes(blocks[g].bracket);
+        }
+        if (!direct) {
+            for (int g = 0; g < kGroups; ++g) queue(first + size_t(g * kLanes), kLanes, blocks[g]);
+            continue;
+        }
+        NewtonStatesOf<Lanes, LaneMask, kLanes> st[kGroups];
+        Lanes point_coef[kGroups][3];
+        for (int g = 0; g < kGroups; ++g) {
+            for (int lane = 0; lane < kLanes; ++lane) st[g].start(lane, t0[first + size_t(g * kLanes + lane)]);
+            poly.of_point(blocks[g].qx, blocks[g].qy, point_coef[g]);
+        }
+        auto all_done = [&] {
+            bool done = true;
+            for (const auto& group : st) done = done && group.all_done();
+            return done;
+        };
+        for (int iter = 0; iter < kNewtonIterations && !all_done(); ++iter) {
+            for (int g = 0; g < kGroups; ++g) {
+                Lanes f, df;
+                poly.terms(point_coef[g], st[g].t, f, df);
+                st[g].step(f, df);
+            }
+        }
+        for (int g = 0; g < kGroups; ++g)
+            for (int lane = 0; lane < kLanes; ++lane) {
+                const size_t i = first + size_t(g * kLanes + lane);
+                const double r = st[g].t[lane];
+                const bool certified = blocks[g].changes[lane] == 1 || only_root_at(blocks[g].coef_of(lane), r) ||
+                                       minimum_at(c, q[i], r);
+                t[i] = certified ? r : nearest_point(c, q[i]).t;
+            }
+    }
+    for (; first < q.size(); first += kLanes) {
+        const int lanes = int(std::min<size_t>(kLanes, q.size() - first));
+        block_of(first, lanes, blocks[0]);
+        queue(first, lanes, blocks[0]);
     }
     if (count > 0) run();
 }
