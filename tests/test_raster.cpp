@@ -1479,6 +1479,21 @@ TEST(RowDivider, SplitsLikeDivisionAndRemainder) {
     }
 }
 
+TEST(Mask, CountIsTheNumberOfNonzeroBytes) {
+    // Eight bytes at a time: every byte value, and sizes that leave a tail.
+    std::mt19937 rng(3);
+    for (int k = 0; k < 300; ++k) {
+        Mask m(1 + int(rng() % 40), 1 + int(rng() % 9));
+        const unsigned zeros = rng() % 4;  // how often a byte is 0
+        for (auto& v : m.data) v = rng() % 4 < zeros ? 0 : uint8_t(rng());
+        const size_t plain = size_t(std::count_if(m.data.begin(), m.data.end(), [](uint8_t v) { return v != 0; }));
+        EXPECT_EQ(m.count(), plain) << "mask " << k;
+    }
+    Mask all(16, 1);
+    all.data = {0x01, 0x02, 0x7f, 0x80, 0x81, 0xfe, 0xff, 0x40, 0x01, 0x10, 0x08, 0xc0, 0x3f, 0x55, 0xaa, 0x7e};
+    EXPECT_EQ(all.count(), 16u);
+}
+
 TEST(Runs, NextPixelAgreesWithAPlainScan) {
     // Rows of every length up to 200 (so that the 32- and 8-pixel steps end
     // everywhere), sparse and dense, with values other than 1 among the set

@@ -2,7 +2,9 @@
 // shape's pixels out of an image.
 #pragma once
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -45,9 +47,17 @@ struct Mask {
     uint8_t get(int x, int y) const {
         return (x < 0 || y < 0 || x >= width || y >= height) ? 0 : at(x, y);
     }
+    // The number of nonzero pixels (eight at a time: a byte's high bit is
+    // set where any of its bits is).
     size_t count() const {
-        size_t n = 0;
-        for (auto v : data) n += v != 0;
+        constexpr uint64_t kLows = 0x7f7f7f7f7f7f7f7full, kHighs = 0x8080808080808080ull;
+        size_t n = 0, i = 0;
+        for (; i + 8 <= data.size(); i += 8) {
+            uint64_t v;
+            std::memcpy(&v, data.data() + i, 8);
+            n += size_t(std::popcount((((v & kLows) + kLows) | v) & kHighs));
+        }
+        for (; i < data.size(); ++i) n += data[i] != 0;
         return n;
     }
 };
