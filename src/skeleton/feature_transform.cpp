@@ -36,7 +36,10 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
     // feature), and a background column of the row is dominated by the end of
     // its background run that faces the shape, so the envelope is built over
     // the row's shape columns and those run ends only, found run by run.
-    std::vector<int64_t> g2(w);
+    // g(u)^2 per column, from index -1 to w (the two outside the row: none).
+    constexpr int64_t kNone = int64_t(1) << 40;  // above any squared distance, and safe to subtract
+    std::vector<int64_t> g2_buffer(size_t(w) + 2, kNone);
+    int64_t* const g2 = g2_buffer.data() + 1;
     std::vector<int> s(w), t(w);
     // The envelope's candidate columns, at most one a column plus a run
     // end on each side: a buffer written past its count, so that a column
@@ -73,15 +76,17 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
                 // Branch-free, so that the loop runs on vectors.
                 const bool take_below = (below >= 0) & ((above < 0) | (below - y < y - above));
                 r[u] = take_below ? below : above;
+                const int64_t d = y - r[u];
+                g2[u] = r[u] >= 0 ? d * d : kNone;
             }
+            // The run's ends (background, or none outside the row).
+            g2[x0 - 1] = x0 > 0 ? 0 : kNone;
+            g2[x] = x < w ? 0 : kNone;
             runs.push_back({x0, x - 1});
             // The background pixel before the run (unless it already closed
             // the previous run), the run's columns with a background pixel,
             // the background pixel after it.
-            if (x0 > 0 && (n_cols == 0 || cols[n_cols - 1] != x0 - 1)) {
-                g2[x0 - 1] = 0;
-                cols[n_cols++] = x0 - 1;
-            }
+            if (x0 > 0 && (n_cols == 0 || cols[n_cols - 1] != x0 - 1)) cols[n_cols++] = x0 - 1;
             // A column is a feature somewhere only where its parabola is
             // lowest (the lower envelope's winner at any x is the leftmost of
             // the lowest parabolas there). The background ends L = x0 - 1
@@ -91,27 +96,31 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
             // (reached at the run's middle). With one end only, the maximum
             // is at the far end of the run (the image border); with none,
             // every column stays. Beyond the run the end in between wins.
+            // Nor is column u ever the winner where its neighbours u - 1
+            // and u + 1 beat it everywhere: u - 1 where f_{u-1} <= f_u
+            // (the left one wins a tie), that is x <= u + (a - b - 1) / 2
+            // with a = g(u)^2, b = g(u-1)^2; u + 1 where f_{u+1} < f_u,
+            // x > u + (1 + c - a) / 2, c = g(u+1)^2. (Whatever beats a
+            // neighbour at x beats u there too, so a column dropped for a
+            // neighbour that is dropped in turn is still beaten.)
             // (The bound's form is the run's, so the loop is one of four,
             // each without a branch: every column is written, and the count
             // moves on past the kept ones, those with a background pixel
-            // within the bound.)
+            // within the bound that their neighbours do not hide.)
             const int64_t L = x0 - 1, R = x;
             auto keep_columns = [&](auto bound) {
                 for (int u = x0; u < x; ++u) {
-                    const int64_t d = y - r[u];
-                    g2[u] = d * d;
+                    const int64_t a = g2[u], b = g2[u - 1], c = g2[u + 1];
+                    const bool seen = ((a - b - 1) >> 1) + 1 <= ((1 + c - a) >> 1);  // (>> 1 floors)
                     cols[n_cols] = u;
-                    n_cols += size_t((r[u] >= 0) & (d * d <= bound(int64_t(u))));
+                    n_cols += size_t((a < kNone) & (a <= bound(int64_t(u))) & seen);
                 }
             };
             if (x0 > 0 && x < w) keep_columns([&](int64_t u) { return (u - L) * (R - u); });
             else if (x0 > 0) keep_columns([&](int64_t u) { return (u - L) * (2 * int64_t(w) - 2 - L - u); });
             else if (x < w) keep_columns([&](int64_t u) { return (R - u) * (R + u); });
             else keep_columns([](int64_t) { return INT64_MAX; });
-            if (x < w) {
-                g2[x] = 0;
-                cols[n_cols++] = x;
-            }
+            if (x < w) cols[n_cols++] = x;
         }
         if (runs.empty()) continue;  // no shape pixel in the row
         if (n_cols == 0) {
