@@ -358,16 +358,40 @@ TEST(SkeletonGraph, CountsOnHandDrawnShapes) {
     EXPECT_EQ(covered, ring.count());
 }
 
+// Node for node and chain for chain, the same graph.
+void expect_same_graph(const SkeletonGraph& got, const SkeletonGraph& want, int round) {
+    ASSERT_EQ(got.nodes.size(), want.nodes.size()) << "round " << round;
+    ASSERT_EQ(got.chains.size(), want.chains.size()) << "round " << round;
+    for (size_t k = 0; k < want.nodes.size(); ++k) {
+        EXPECT_EQ(got.nodes[k].kind, want.nodes[k].kind);
+        EXPECT_EQ(got.nodes[k].pixels, want.nodes[k].pixels);
+        EXPECT_EQ(got.nodes[k].chains, want.nodes[k].chains);
+    }
+    for (size_t k = 0; k < want.chains.size(); ++k) {
+        EXPECT_EQ(got.chains[k].pixels, want.chains[k].pixels);
+        EXPECT_EQ(got.chains[k].from, want.chains[k].from);
+        EXPECT_EQ(got.chains[k].to, want.chains[k].to);
+    }
+    EXPECT_GT(want.nodes.size() + want.chains.size(), 0u) << "round " << round;
+}
+
+// The pruned skeleton of the authors' B, in its crop.
+Mask skeleton_of_b() {
+    auto r = skeletonize_file((shared_data() / "asolis" / "B.png").string(), default_options());
+    if (r.shapes.size() != 1) return Mask();
+    const auto& s = r.shapes[0];
+    Mask skel(s.mask.width, s.mask.height);
+    for (auto p : s.skeleton_pixels) skel.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+    return skel;
+}
+
 TEST(SkeletonGraph, RebuiltFromTheLastPixelsAfterRemovalsIsTheSame) {
     // The skeleton of B, then pixels removed at random (every tenth, then a
     // third of the rest, ...): a graph built from the workspace's last
     // pixels equals one built from the whole raster, node for node and
     // chain for chain.
-    auto r = skeletonize_file((shared_data() / "asolis" / "B.png").string(), default_options());
-    ASSERT_EQ(r.shapes.size(), 1u);
-    const auto& s = r.shapes[0];
-    Mask skel(s.mask.width, s.mask.height);
-    for (auto p : s.skeleton_pixels) skel.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+    Mask skel = skeleton_of_b();
+    ASSERT_GT(skel.count(), 0u);
     GraphWorkspace ws;
     build_skeleton_graph(skel, &ws);
     std::mt19937 rng(5);
@@ -376,19 +400,7 @@ TEST(SkeletonGraph, RebuiltFromTheLastPixelsAfterRemovalsIsTheSame) {
             if (v && rng() % 10 < size_t(1 + round)) v = 0;
         const SkeletonGraph fresh = build_skeleton_graph(skel);
         const SkeletonGraph reused = build_skeleton_graph(skel, &ws, true);
-        ASSERT_EQ(reused.nodes.size(), fresh.nodes.size()) << "round " << round;
-        ASSERT_EQ(reused.chains.size(), fresh.chains.size()) << "round " << round;
-        for (size_t k = 0; k < fresh.nodes.size(); ++k) {
-            EXPECT_EQ(reused.nodes[k].kind, fresh.nodes[k].kind);
-            EXPECT_EQ(reused.nodes[k].pixels, fresh.nodes[k].pixels);
-            EXPECT_EQ(reused.nodes[k].chains, fresh.nodes[k].chains);
-        }
-        for (size_t k = 0; k < fresh.chains.size(); ++k) {
-            EXPECT_EQ(reused.chains[k].pixels, fresh.chains[k].pixels);
-            EXPECT_EQ(reused.chains[k].from, fresh.chains[k].from);
-            EXPECT_EQ(reused.chains[k].to, fresh.chains[k].to);
-        }
-        EXPECT_GT(fresh.nodes.size() + fresh.chains.size(), 0u) << "round " << round;
+        expect_same_graph(reused, fresh, round);
     }
 }
 
@@ -397,11 +409,8 @@ TEST(SkeletonGraph, RebuiltFromTheRemovedPixelsAloneIsTheSame) {
     // slot in the last build, some by raster index, with pixels that are
     // still set among them) instead of looking at every slot; and the graph
     // is compared in its flat form too, chain by chain with its slots.
-    auto r = skeletonize_file((shared_data() / "asolis" / "B.png").string(), default_options());
-    ASSERT_EQ(r.shapes.size(), 1u);
-    const auto& s = r.shapes[0];
-    Mask skel(s.mask.width, s.mask.height);
-    for (auto p : s.skeleton_pixels) skel.at(p.x - s.origin.x, p.y - s.origin.y) = 1;
+    Mask skel = skeleton_of_b();
+    ASSERT_GT(skel.count(), 0u);
     GraphWorkspace ws;
     build_flat_graph(skel, ws);
     std::mt19937 rng(7);
@@ -422,18 +431,8 @@ TEST(SkeletonGraph, RebuiltFromTheRemovedPixelsAloneIsTheSame) {
         }
         const SkeletonGraph fresh = build_skeleton_graph(skel);
         build_flat_graph(skel, ws, true, &removed);
-        const SkeletonGraph reused = expand(ws.graph);
-        ASSERT_EQ(reused.nodes.size(), fresh.nodes.size()) << "round " << round;
-        ASSERT_EQ(reused.chains.size(), fresh.chains.size()) << "round " << round;
-        for (size_t k = 0; k < fresh.nodes.size(); ++k) {
-            EXPECT_EQ(reused.nodes[k].kind, fresh.nodes[k].kind);
-            EXPECT_EQ(reused.nodes[k].pixels, fresh.nodes[k].pixels);
-            EXPECT_EQ(reused.nodes[k].chains, fresh.nodes[k].chains);
-        }
-        for (size_t k = 0; k < fresh.chains.size(); ++k) {
-            EXPECT_EQ(reused.chains[k].pixels, fresh.chains[k].pixels);
-            EXPECT_EQ(reused.chains[k].from, fresh.chains[k].from);
-            EXPECT_EQ(reused.chains[k].to, fresh.chains[k].to);
+        expect_same_graph(expand(ws.graph), fresh, round);
+        for (size_t k = 0; k < ws.graph.chains.size(); ++k) {
             // Each chain pixel's slot is that pixel's in the workspace.
             const auto& c = ws.graph.chains[k];
             for (int j = 0; j < c.pixel_count; ++j) {
@@ -442,7 +441,6 @@ TEST(SkeletonGraph, RebuiltFromTheRemovedPixelsAloneIsTheSame) {
                 EXPECT_EQ(ws.pixels[size_t(slot)], p.y * skel.width + p.x);
             }
         }
-        EXPECT_GT(fresh.nodes.size() + fresh.chains.size(), 0u) << "round " << round;
     }
 }
 

@@ -559,6 +559,24 @@ struct NewtonStatesOf {
     }
 };
 
+// Newton's steps in every group of lanes, the groups side by side, until
+// every lane is done (a lane that is done is left as it is by a step).
+template <class States, class V, int G>
+void newton_steps_of(const NewtonPolynomial& poly, States (&s)[G], const V (&point_coef)[G][3]) {
+    auto all_done = [&] {
+        bool done = true;
+        for (const auto& group : s) done = done && group.all_done();
+        return done;
+    };
+    for (int iter = 0; iter < kNewtonIterations && !all_done(); ++iter) {
+        for (int g = 0; g < G; ++g) {
+            V f, df;
+            poly.terms(point_coef[g], s[g].t, f, df);
+            s[g].step(f, df);
+        }
+    }
+}
+
 }  // namespace
 
 void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span<const double> t0,
@@ -601,19 +619,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
             }
             poly.of_point(qx, qy, point_coef[g]);
         }
-        auto all_done = [&] {
-            bool done = true;
-            for (const auto& group : s) done = done && group.all_done();
-            return done;
-        };
-        // (A lane that is done is left as it is by a step.)
-        for (int iter = 0; iter < kNewtonIterations && !all_done(); ++iter) {
-            for (int g = 0; g < kGroups; ++g) {
-                Lanes f, df;
-                poly.terms(point_coef[g], s[g].t, f, df);
-                s[g].step(f, df);
-            }
-        }
+        newton_steps_of(poly, s, point_coef);
         for (int k = 0; k < count; ++k) {
             const size_t i = pending[k];
             const double r = s[k / kLanes].t[k % kLanes];
@@ -691,18 +697,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
             for (int lane = 0; lane < kLanes; ++lane) st[g].start(lane, t0[first + size_t(g * kLanes + lane)]);
             poly.of_point(blocks[g].qx, blocks[g].qy, point_coef[g]);
         }
-        auto all_done = [&] {
-            bool done = true;
-            for (const auto& group : st) done = done && group.all_done();
-            return done;
-        };
-        for (int iter = 0; iter < kNewtonIterations && !all_done(); ++iter) {
-            for (int g = 0; g < kGroups; ++g) {
-                Lanes f, df;
-                poly.terms(point_coef[g], st[g].t, f, df);
-                st[g].step(f, df);
-            }
-        }
+        newton_steps_of(poly, st, point_coef);
         for (int g = 0; g < kGroups; ++g)
             for (int lane = 0; lane < kLanes; ++lane) {
                 const size_t i = first + size_t(g * kLanes + lane);
