@@ -100,6 +100,7 @@ struct RemovedPixels {
 void build_flat_graph(const Mask& skeleton, GraphWorkspace& workspace, bool only_removed = false,
                       const RemovedPixels* removed = nullptr);
 
+// The same, expanded (nodes and chains with their own vectors).
 SkeletonGraph build_skeleton_graph(const Mask& skeleton, GraphWorkspace* workspace = nullptr,
                                    bool only_removed = false);
 
