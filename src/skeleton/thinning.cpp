@@ -166,12 +166,9 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete, std::vector<
     // pixel that goes clears its bit in its neighbours' codes) instead of
     // being read from the raster at every look.
     const bool cached = complete && interior;
-    std::unique_ptr<uint8_t[]> codes;
     if (cached) {
-        codes = std::make_unique_for_overwrite<uint8_t[]>(k.data.size());
+        std::unique_ptr<uint8_t[]> codes = std::make_unique_for_overwrite<uint8_t[]>(k.data.size());
         for (auto i : live) codes[size_t(i)] = code_of(i);
-    }
-    if (cached) {
         // The same rounds, in a loop of their own: the codes say which
         // neighbours are set (only they are woken, and lose the pixel from
         // their codes), and the next round's pixels are the woken ones of
@@ -220,7 +217,7 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete, std::vector<
             const uint8_t turned_down = uint8_t(2u << pass);
             for (auto i : live) {
                 if (!k.data[i] || (k.data[i] & turned_down)) continue;
-                const uint8_t c = cached ? codes[size_t(i)] : code_of(i);
+                const uint8_t c = code_of(i);
                 if (!(kThinnable[c] & (1u << pass))) {
                     if (marks) k.data[i] |= turned_down;
                     continue;
@@ -229,12 +226,8 @@ void thin_rounds(Mask& k, std::vector<int32_t> live, bool complete, std::vector<
                 changed = true;
                 if (removed) removed->push_back(i);
                 if (interior) {
-                    for (int d = 0; d < 8; ++d) {
-                        const int32_t j = i + off[d];
-                        if (!k.data[j]) continue;
-                        wake(j);
-                        if (cached) codes[size_t(j)] &= uint8_t(~(1u << ((d + 4) & 7)));  // i is j's neighbour d + 4
-                    }
+                    for (int d = 0; d < 8; ++d)
+                        if (k.data[i + off[d]]) wake(i + off[d]);
                     continue;
                 }
                 const int x = i % w, y = i / w;
