@@ -640,6 +640,12 @@ TEST(DecodeImage, RejectsOtherData) {
     message = decode_error({0xFF, 0xD8, 0xFF, 0xE0, 0, 0x10});
     EXPECT_EQ(message.rfind("not a PNG or PNM image", 0), 0u) << message;
     EXPECT_NE(message.find("JPEG"), std::string::npos) << message;
+    const std::string webp("RIFF\x10\0\0\0WEBPVP8 ", 16);
+    EXPECT_NE(decode_error(bytes_of(webp)).find("WebP"), std::string::npos) << decode_error(bytes_of(webp));
+    // A RIFF header too short for its form type (found by fuzzing: the
+    // sniffing read past the data).
+    for (const size_t length : {4u, 6u, 11u})
+        EXPECT_EQ(decode_error(bytes_of(webp.substr(0, length))), "not a PNG or PNM image") << length;
     EXPECT_NE(decode_error(bytes_of("P7\nWIDTH 1\n")), "");
     EXPECT_NE(decode_error(bytes_of("P5")), "");
     EXPECT_NE(decode_error(bytes_of("Pictures of cats")), "");

@@ -420,7 +420,7 @@ Image decode_image(const uint8_t* data, size_t size, const LoadOptions& options)
     else if (head.starts_with("BM")) guess = "BMP";
     else if (head.starts_with(std::string_view("II*\0", 4)) || head.starts_with(std::string_view("MM\0*", 4)))
         guess = "TIFF";
-    else if (head.starts_with("RIFF") && head.substr(8, 4) == "WEBP") guess = "WebP";
+    else if (head.starts_with("RIFF") && head.size() >= 12 && head.substr(8, 4) == "WEBP") guess = "WebP";
     else if (head.starts_with("P7")) guess = "PAM";
     else if (head.starts_with("<?xml") || head.starts_with("<svg")) guess = "SVG";
     if (guess) throw InputError(std::string("not a PNG or PNM image (it looks like ") + guess + ")");
