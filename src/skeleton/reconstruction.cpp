@@ -11,8 +11,58 @@
 #include "raster/row_divider.hpp"
 #include "raster/runs.hpp"
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 namespace satinflow {
 namespace {
+
+// The shape pixels of a row, and those among them where the running sum of
+// the difference array d is zero. Sixteen pixels at a time with AVX2: the
+// prefix sums of a block by shifts within its two halves and the low half's
+// total added to the high one, then the block before carried in.
+struct RowCount {
+    size_t shape = 0, uncovered = 0;
+};
+
+template <class Counter>
+RowCount uncovered_in_row(const uint8_t* mask, const Counter* d, int w) {
+    RowCount c;
+    int x = 0;
+    Counter run = 0;
+#if defined(__AVX2__)
+    if constexpr (sizeof(Counter) == 2) {
+        __m256i carry = _mm256_setzero_si256();
+        const __m256i zero = _mm256_setzero_si256();
+        for (; x + 16 <= w; x += 16) {
+            __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(d + x));
+            v = _mm256_add_epi16(v, _mm256_slli_si256(v, 2));
+            v = _mm256_add_epi16(v, _mm256_slli_si256(v, 4));
+            v = _mm256_add_epi16(v, _mm256_slli_si256(v, 8));
+            // Each half's last sum in all its words; the low half's moved up.
+            const __m256i lasts = _mm256_unpackhi_epi64(_mm256_shufflehi_epi16(v, 0xFF), _mm256_shufflehi_epi16(v, 0xFF));
+            v = _mm256_add_epi16(v, _mm256_permute2x128_si256(lasts, lasts, 0x08));
+            v = _mm256_add_epi16(v, carry);
+            const __m256i last = _mm256_unpackhi_epi64(_mm256_shufflehi_epi16(v, 0xFF), _mm256_shufflehi_epi16(v, 0xFF));
+            carry = _mm256_permute4x64_epi64(last, 0xFF);
+            const __m128i m8 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mask + x));
+            const __m256i inside = _mm256_cmpeq_epi16(_mm256_cvtepu8_epi16(m8), zero);  // all ones: background
+            const __m256i open = _mm256_andnot_si256(inside, _mm256_cmpeq_epi16(v, zero));
+            c.shape += size_t(16 - __builtin_popcount(uint32_t(_mm256_movemask_epi8(inside))) / 2);
+            c.uncovered += size_t(__builtin_popcount(uint32_t(_mm256_movemask_epi8(open))) / 2);
+        }
+        run = Counter(_mm256_extract_epi16(carry, 0));
+    }
+#endif
+    for (; x < w; ++x) {
+        run = Counter(run + d[x]);
+        const bool in = mask[x] != 0;
+        c.shape += in;
+        c.uncovered += in & (run == 0);
+    }
+    return c;
+}
 
 // Counter: the difference array's element. `Framed`: the shape has a frame
 // of background, so no disk reaches the crop's edge (a disk holds no
@@ -58,23 +108,15 @@ double error_of(const Mask& shape, std::span<const int32_t> centres, const std::
     }
     // A disk {p : |p - k|^2 < D(k)} holds no background pixel (D is the
     // squared distance to the nearest one), so each of its row intervals lies
-    // in one run of shape pixels: the running count is zero at every run's
-    // start, and only the shape's runs need to be walked. (With 16-bit
-    // counters the sums wrap, exactly, modulo 2^16; no pixel is in as many
-    // disks as that, so a zero sum is a zero count.)
+    // in one run of shape pixels: the running count along a whole row is the
+    // count of disks at every shape pixel, and zero at every background one.
+    // (With 16-bit counters the sums wrap, exactly, modulo 2^16; no pixel is
+    // in as many disks as that, so a zero sum is a zero count.)
     size_t area = 0, missed = 0;
     for (int y = 0; y < h; ++y) {
-        const uint8_t* row = shape.data.data() + size_t(y) * w;
-        const Counter* d = diff.data() + size_t(y) * stride;
-        for (int x = next_pixel(row, 0, w, true); x < w; x = next_pixel(row, x, w, true)) {
-            const int end = next_pixel(row, x, w, false);
-            area += size_t(end - x);
-            Counter run = 0;
-            for (; x < end; ++x) {
-                run += d[x];
-                missed += run == 0;
-            }
-        }
+        const RowCount c = uncovered_in_row(shape.data.data() + size_t(y) * w, diff.data() + size_t(y) * stride, w);
+        area += c.shape;
+        missed += c.uncovered;
     }
     return area ? double(missed) / double(area) : 0.0;
 }
