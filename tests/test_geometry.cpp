@@ -546,7 +546,8 @@ TEST(NearestPoint, ManyAtOnceGiveTheSameBitsAsOneAtATime) {
         const Vec2 a = random_point(rng, -50, 50), b = a + random_point(rng, -40, 40);
         const Vec2 bend = random_point(rng, -15, 15);
         const Bezier c{{a, a + (b - a) / 3.0 + bend, a + (b - a) * (2.0 / 3.0) - bend * 0.5, b}};
-        const size_t n = 1 + size_t(trial % 11);
+        // (From one point to three groups of sixteen lanes and some over.)
+        const size_t n = 1 + size_t(trial % 53);
         std::vector<Vec2> q(n);
         std::vector<double> t0(n), t(n);
         for (size_t i = 0; i < n; ++i) {

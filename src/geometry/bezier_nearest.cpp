@@ -238,18 +238,20 @@ namespace {
 // with c_i = p_i - q and d_j = 3 (p_{j+1} - p_j). For V = double one point;
 // for a Quad or an Oct of them, lane by lane with the same operations in the
 // same order: the same bits.
-template <class V>
+constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
+
+template <class V, bool Scaled = true>
 void nearest_conditions_of(const Bezier& c, V qx, V qy, V (&coef)[6]) {
     const Vec2 dj[3] = {(c.p[1] - c.p[0]) * 3.0, (c.p[2] - c.p[1]) * 3.0, (c.p[3] - c.p[2]) * 3.0};
     constexpr double kBinom3[4] = {1, 3, 3, 1};
     constexpr double kBinom2[3] = {1, 2, 1};
-    constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
     for (auto& v : coef) v = V{} + 0.0;
     for (int i = 0; i < 4; ++i) {
         const V cx = c.p[i].x - qx, cy = c.p[i].y - qy;
         for (int j = 0; j < 3; ++j) coef[i + j] += (cx * dj[j].x + cy * dj[j].y) * (kBinom3[i] * kBinom2[j]);
     }
-    for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
+    if constexpr (Scaled)
+        for (int k = 0; k < 6; ++k) coef[k] /= kBinom5[k];
 }
 
 std::array<double, 6> nearest_condition(const Bezier& c, Vec2 q) {
@@ -518,6 +520,18 @@ struct NewtonStatesOf {
         hi[lane] = 1.0;
         done[lane] = 0;
     }
+    // Every lane at once, from L consecutive starting values (clamped as
+    // std::clamp does).
+    void start_all(const double* t0) {
+        V v;
+        __builtin_memcpy(&v, t0, sizeof v);
+        const V zero{}, one = zero + 1.0;
+        v = v < zero ? zero : v;
+        t = one < v ? one : v;
+        lo = zero;
+        hi = one;
+        done = M{};
+    }
     bool all_done() const {
         // The lanes ANDed pairwise by halves (no lane taken out one by one).
         M all = done;
@@ -637,7 +651,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         LaneMask bracket, changes;
         std::array<double, 6> coef_of(int lane) const {
             std::array<double, 6> out;
-            for (int k = 0; k < 6; ++k) out[size_t(k)] = coef[k][lane];
+            for (int k = 0; k < 6; ++k) out[size_t(k)] = coef[k][lane] / kBinom5[k];
             return out;
         }
     };
@@ -646,7 +660,7 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
             b.qx[k] = q[first + size_t(k)].x;
             b.qy[k] = q[first + size_t(k)].y;
         }
-        nearest_conditions_of(c, b.qx, b.qy, b.coef);
+        nearest_conditions_of<Lanes, false>(c, b.qx, b.qy, b.coef);
         const Lanes zero{};
         b.bracket = (b.coef[0] < zero) & (b.coef[5] > zero);
         LaneMask changes{}, positive = b.coef[0] > zero;
@@ -694,18 +708,26 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
         NewtonStatesOf<Lanes, LaneMask, kLanes> st[kGroups];
         Lanes point_coef[kGroups][3];
         for (int g = 0; g < kGroups; ++g) {
-            for (int lane = 0; lane < kLanes; ++lane) st[g].start(lane, t0[first + size_t(g * kLanes + lane)]);
+            st[g].start_all(t0.data() + first + size_t(g * kLanes));
             poly.of_point(blocks[g].qx, blocks[g].qy, point_coef[g]);
         }
         newton_steps_of(poly, st, point_coef);
-        for (int g = 0; g < kGroups; ++g)
+        for (int g = 0; g < kGroups; ++g) {
+            // A block whose every lane has a single sign change needs no
+            // certificate: its roots go out as they are.
+            const size_t at = first + size_t(g * kLanes);
+            if (all_lanes(blocks[g].changes == 1)) {
+                __builtin_memcpy(t.data() + at, &st[g].t, sizeof(Lanes));
+                continue;
+            }
             for (int lane = 0; lane < kLanes; ++lane) {
-                const size_t i = first + size_t(g * kLanes + lane);
+                const size_t i = at + size_t(lane);
                 const double r = st[g].t[lane];
                 const bool certified = blocks[g].changes[lane] == 1 || only_root_at(blocks[g].coef_of(lane), r) ||
                                        minimum_at(c, q[i], r);
                 t[i] = certified ? r : nearest_point(c, q[i]).t;
             }
+        }
     }
     for (; first < q.size(); first += kLanes) {
         const int lanes = int(std::min<size_t>(kLanes, q.size() - first));
