@@ -1,12 +1,84 @@
 #include "skeleton/feature_transform.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
 #include "raster/runs.hpp"
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 namespace satinflow {
+namespace {
+
+constexpr int64_t kNone = int64_t(1) << 40;  // above any squared distance, and safe to subtract
+
+// The bound of a run's columns, (sa u + ca) (sb u + cb), or none.
+struct ColumnBound {
+    int64_t sa, ca, sb, cb;
+    bool bounded = true;
+    int64_t at(int64_t u) const { return bounded ? (sa * u + ca) * (sb * u + cb) : INT64_MAX; }
+};
+
+// Appends to cols (from n on) the columns u of [x0, x1) that may be a
+// feature of the row: g(u)^2 = g2[u] is finite and within the bound, and
+// the neighbours u - 1 and u + 1 do not beat u everywhere (see the caller);
+// returns the new count. Four columns at a time with AVX2 (the factors of
+// the bound are below 2^31, so 32-bit multiplies give the 64-bit product;
+// the halvings are shifts of values made positive by 2^42 on both sides of
+// the comparison), each four packed to the front by a permutation. cols
+// has room for three more than it keeps.
+size_t keep_columns(const int64_t* g2, int x0, int x1, const ColumnBound& bound, int* cols, size_t n) {
+    int u = x0;
+#if defined(__AVX2__)
+    // kPack[m]: the lanes set in m, first, in order.
+    alignas(16) static const std::array<std::array<int32_t, 4>, 16> kPack = [] {
+        std::array<std::array<int32_t, 4>, 16> t{};
+        for (int m = 0; m < 16; ++m)
+            for (int lane = 0, k = 0; lane < 4; ++lane)
+                if (m >> lane & 1) t[size_t(m)][size_t(k++)] = lane;
+        return t;
+    }();
+    const __m256i none = _mm256_set1_epi64x(kNone), bias = _mm256_set1_epi64x(int64_t(1) << 42);
+    const __m256i one = _mm256_set1_epi64x(1), four = _mm256_set1_epi64x(4);
+    const __m256i sa = _mm256_set1_epi64x(bound.sa), ca = _mm256_set1_epi64x(bound.ca);
+    const __m256i sb = _mm256_set1_epi64x(bound.sb), cb = _mm256_set1_epi64x(bound.cb);
+    __m256i uu = _mm256_setr_epi64x(u, u + 1, u + 2, u + 3);
+    __m128i index = _mm_setr_epi32(u, u + 1, u + 2, u + 3);
+    for (; u + 4 <= x1; u += 4) {
+        const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g2 + u));
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g2 + u - 1));
+        const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g2 + u + 1));
+        const __m256i lhs = _mm256_add_epi64(_mm256_srli_epi64(_mm256_add_epi64(_mm256_sub_epi64(_mm256_sub_epi64(a, b), one), bias), 1), one);
+        const __m256i rhs = _mm256_srli_epi64(_mm256_add_epi64(_mm256_sub_epi64(_mm256_add_epi64(c, one), a), bias), 1);
+        __m256i drop = _mm256_or_si256(_mm256_cmpgt_epi64(lhs, rhs), _mm256_cmpgt_epi64(_mm256_add_epi64(a, one), none));
+        if (bound.bounded) {
+            // (sa u + ca and sb u + cb: the multipliers are -1, 0 or 1.)
+            const __m256i fa = _mm256_add_epi64(_mm256_mul_epi32(uu, sa), ca);
+            const __m256i fb = _mm256_add_epi64(_mm256_mul_epi32(uu, sb), cb);
+            drop = _mm256_or_si256(drop, _mm256_cmpgt_epi64(a, _mm256_mul_epi32(fa, fb)));
+        }
+        const int keep = ~_mm256_movemask_pd(_mm256_castsi256_pd(drop)) & 15;
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(cols + n),
+                         _mm_castps_si128(_mm_permutevar_ps(_mm_castsi128_ps(index), _mm_load_si128(reinterpret_cast<const __m128i*>(kPack[size_t(keep)].data())))));
+        n += size_t(__builtin_popcount(unsigned(keep)));
+        uu = _mm256_add_epi64(uu, four);
+        index = _mm_add_epi32(index, _mm_set1_epi32(4));
+    }
+#endif
+    for (; u < x1; ++u) {
+        const int64_t a = g2[u], b = g2[u - 1], c = g2[u + 1];
+        const bool seen = ((a - b - 1) >> 1) + 1 <= ((1 + c - a) >> 1);  // (>> 1 floors)
+        cols[n] = u;
+        n += size_t((a < kNone) & (a <= bound.at(int64_t(u))) & seen);
+    }
+    return n;
+}
+
+}  // namespace
 
 std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* distance2) {
     const int w = mask.width, h = mask.height;
@@ -37,14 +109,13 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
     // its background run that faces the shape, so the envelope is built over
     // the row's shape columns and those run ends only, found run by run.
     // g(u)^2 per column, from index -1 to w (the two outside the row: none).
-    constexpr int64_t kNone = int64_t(1) << 40;  // above any squared distance, and safe to subtract
     std::vector<int64_t> g2_buffer(size_t(w) + 2, kNone);
     int64_t* const g2 = g2_buffer.data() + 1;
     std::vector<int> s(w), t(w);
     // The envelope's candidate columns, at most one a column plus a run
     // end on each side: a buffer written past its count, so that a column
     // is kept or not without a branch.
-    std::vector<int> cols_buffer(size_t(w) + 2);
+    std::vector<int> cols_buffer(size_t(w) + 8);
     int* const cols = cols_buffer.data();
     size_t n_cols = 0;
     std::vector<int64_t> ft(w);  // f_{s[q]}(t[q]): the envelope's value where segment q starts
@@ -103,23 +174,16 @@ std::vector<int32_t> feature_transform(const Mask& mask, std::vector<int32_t>* d
             // x > u + (1 + c - a) / 2, c = g(u+1)^2. (Whatever beats a
             // neighbour at x beats u there too, so a column dropped for a
             // neighbour that is dropped in turn is still beaten.)
-            // (The bound's form is the run's, so the loop is one of four,
-            // each without a branch: every column is written, and the count
-            // moves on past the kept ones, those with a background pixel
-            // within the bound that their neighbours do not hide.)
+            // (The bound is a product of two factors linear in u, whose
+            // form is the run's; the loop has no branch: every column is
+            // written, and the count moves on past the kept ones, those
+            // with a background pixel within the bound that their
+            // neighbours do not hide.)
             const int64_t L = x0 - 1, R = x;
-            auto keep_columns = [&](auto bound) {
-                for (int u = x0; u < x; ++u) {
-                    const int64_t a = g2[u], b = g2[u - 1], c = g2[u + 1];
-                    const bool seen = ((a - b - 1) >> 1) + 1 <= ((1 + c - a) >> 1);  // (>> 1 floors)
-                    cols[n_cols] = u;
-                    n_cols += size_t((a < kNone) & (a <= bound(int64_t(u))) & seen);
-                }
-            };
-            if (x0 > 0 && x < w) keep_columns([&](int64_t u) { return (u - L) * (R - u); });
-            else if (x0 > 0) keep_columns([&](int64_t u) { return (u - L) * (2 * int64_t(w) - 2 - L - u); });
-            else if (x < w) keep_columns([&](int64_t u) { return (R - u) * (R + u); });
-            else keep_columns([](int64_t) { return INT64_MAX; });
+            if (x0 > 0 && x < w) n_cols = keep_columns(g2, x0, x, {1, -L, -1, R}, cols, n_cols);
+            else if (x0 > 0) n_cols = keep_columns(g2, x0, x, {1, -L, -1, 2 * int64_t(w) - 2 - L}, cols, n_cols);
+            else if (x < w) n_cols = keep_columns(g2, x0, x, {-1, R, 1, R}, cols, n_cols);
+            else n_cols = keep_columns(g2, x0, x, {0, 0, 0, 0, false}, cols, n_cols);
             if (x < w) cols[n_cols++] = x;
         }
         if (runs.empty()) continue;  // no shape pixel in the row
