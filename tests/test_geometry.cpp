@@ -192,6 +192,50 @@ TEST(CurveFit, ErrorAndWorstPointAgreeWithDirectEvaluation) {
     EXPECT_GT(reparameterised, 50);  // the reparameterisation did run
 }
 
+TEST(CurveFit, WorstViolationAgainstTheFullSearch) {
+    // Against every interior point's distance by the full nearest-point
+    // search: the farthest of the points beyond their own tolerance (the
+    // first of equals), or with first_only the first of them in order; none
+    // when every point is within. Tolerances vary point by point, so that
+    // every lane of a block decides for itself, and the counts go from no
+    // interior point to several blocks and a rest.
+    std::mt19937 rng(79);
+    int violations = 0, clean = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        const Bezier c = random_curve(rng, -20, 20);
+        const size_t n = size_t(trial % 23);
+        std::vector<Vec2> pts;
+        FittedCurve f;
+        f.bezier = c;
+        for (size_t i = 0; i < n; ++i) {
+            const double t = n > 1 ? double(i) / double(n - 1) : 0.0;
+            pts.push_back(c.eval(t) + random_point(rng, -2.5, 2.5));
+            f.t.push_back(std::clamp(t + uniform(rng, -0.05, 0.05), 0.0, 1.0));
+        }
+        std::vector<double> tol(n);
+        for (double& x : tol) x = uniform(rng, 0.5, 3.0);
+        int worst = -1, first = -1;
+        double worst_d = 0;
+        for (size_t i = 1; i + 1 < n; ++i) {
+            const double d = std::sqrt(nearest_point(c, pts[i]).distance2);
+            if (d <= tol[i]) continue;
+            if (first < 0) first = int(i);
+            if (d > worst_d) worst_d = d, worst = int(i);
+        }
+        f.worst_distance2 = 1e9;  // (no shortcut)
+        const Violation v = worst_violation(f, pts, [&](size_t i) { return tol[i]; });
+        EXPECT_EQ(v.index, worst) << "trial " << trial;
+        if (worst >= 0) {
+            EXPECT_NEAR(v.distance, worst_d, 1e-9) << "trial " << trial;
+        }
+        const Violation v1 = worst_violation(f, pts, [&](size_t i) { return tol[i]; }, true);
+        EXPECT_EQ(v1.index, first) << "trial " << trial;
+        (worst >= 0 ? violations : clean) += 1;
+    }
+    EXPECT_GT(violations, 100);  // both cases are really there
+    EXPECT_GT(clean, 100);
+}
+
 TEST(CurveFit, FarthestFromFirstAgainstAScan) {
     // Against the squared distances listed: the first of the farthest, and
     // the middle when every point is where the first is.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/bezier_nearest.hpp"
+#include "geometry/lanes.hpp"
 #include "satinflow/geometry.hpp"
 
 namespace satinflow {
@@ -53,15 +54,43 @@ Violation worst_violation(const FittedCurve& f, std::span<const Vec2> pts, Toler
                           bool first_only = false, double min_tolerance = -1.0) {
     Violation v;
     if (f.worst_distance2 <= min_tolerance * min_tolerance && min_tolerance >= 0) return v;
-    for (size_t i = 1; i + 1 < pts.size(); ++i) {
-        const double tol = tolerance(i);
-        if (norm2(pts[i] - f.bezier.eval(f.t[i])) <= tol * tol) continue;
-        const double d = std::sqrt(nearest_point_near(f.bezier, pts[i], f.t[i]).distance2);
+    // The points whose parametric distance exceeds their tolerance, in
+    // order, get the nearest-point search. The parametric distances go four
+    // at a time, each lane computing C(t_i) as Bezier::eval does (the same
+    // operations in the same order: the same bits).
+    const Bezier& c = f.bezier;
+    auto check = [&](size_t i, double tol) {
+        const double d = std::sqrt(nearest_point_near(c, pts[i], f.t[i]).distance2);
         if (d > tol && d > v.distance) {
             v.distance = d;
             v.index = int(i);
-            if (first_only) break;
+            return first_only;
         }
+        return false;
+    };
+    const size_t end = pts.size() > 0 ? pts.size() - 1 : 0;  // interior points: 1 .. end - 1
+    size_t i = 1;
+    for (; i + 4 <= end; i += 4) {
+        Quad t, px, py, tol;
+        for (int k = 0; k < 4; ++k) {
+            t[k] = f.t[i + size_t(k)];
+            px[k] = pts[i + size_t(k)].x;
+            py[k] = pts[i + size_t(k)].y;
+            tol[k] = tolerance(i + size_t(k));
+        }
+        const Quad u = 1.0 - t;
+        const Quad b0 = u * u * u, b1 = 3 * u * u * t, b2 = 3 * u * t * t, b3 = t * t * t;
+        const Quad cx = c.p[0].x * b0 + c.p[1].x * b1 + c.p[2].x * b2 + c.p[3].x * b3;
+        const Quad cy = c.p[0].y * b0 + c.p[1].y * b1 + c.p[2].y * b2 + c.p[3].y * b3;
+        const Quad dx = px - cx, dy = py - cy;
+        const QuadMask outside = !(dx * dx + dy * dy <= tol * tol);
+        for (int k = 0; k < 4; ++k)
+            if (outside[k] && check(i + size_t(k), tol[k])) return v;
+    }
+    for (; i < end; ++i) {
+        const double tol = tolerance(i);
+        if (norm2(pts[i] - c.eval(f.t[i])) <= tol * tol) continue;
+        if (check(i, tol)) return v;
     }
     return v;
 }
