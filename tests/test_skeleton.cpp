@@ -183,6 +183,16 @@ TEST(MedialAxis, EqualsThePairwiseDefinitionOnRandomMasks) {
         Mask m = random_mask(w, h, 0.5 + 0.45 * double(rng() % 100) / 100.0, seed);
         if (seed % 7 == 0)
             for (auto& v : m.data) v = 1;  // no background: no feature points
+        if (seed % 3 == 1) {
+            // Rows whose shape lies between margins of their own (some rows
+            // empty): the rows' extents differ from one row to the next.
+            for (int y = 0; y < h; ++y) {
+                const int a = int(rng() % unsigned(w)), b = int(rng() % unsigned(w));
+                const bool empty = rng() % 5 == 0;
+                for (int x = 0; x < w; ++x)
+                    if (empty || x < std::min(a, b) || x > std::max(a, b)) m.at(x, y) = 0;
+            }
+        }
         const auto ft = feature_transform(m);
         // A few curves over the background pixels, some without one.
         std::vector<int32_t> curve_of(m.data.size(), -1);
