@@ -67,6 +67,36 @@ void weigh_candidates(const ShapeSkeleton& shape, int lx, int ly, const RowDivid
     }
 }
 
+#if defined(__AVX__)
+// weigh_candidates<false> with the feature points' columns and rows found
+// four lanes at a time: the feature index converted to a double, divided by
+// the width and floored (exact: the index and the width are integers far
+// below 2^53, and a quotient just below an integer is at least 1 / width
+// from it), the column what is left. A lane without a feature point gets
+// some position; it is never chosen.
+void weigh_interior(const ShapeSkeleton& shape, int lx, int ly, Vec2 c, Vec2 tan, double tan_len, Candidates& k) {
+    const int w = shape.mask.width;
+    const int32_t* f0 = shape.feature.data() + size_t(ly - 1) * w + (lx - 1);
+    for (int j = 0; j < 9; ++j) k.f[j] = f0[size_t(j / 3) * size_t(w) + size_t(j % 3)];
+    k.f[9] = k.f[10] = k.f[11] = -1;
+    const __m256d width = _mm256_set1_pd(double(w));
+    const __m256d ox = _mm256_set1_pd(double(shape.origin.x)), oy = _mm256_set1_pd(double(shape.origin.y));
+    for (int g = 0; g < 12; g += 4) {
+        const __m256d fd = _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(k.f + g)));
+        const __m256d row = _mm256_floor_pd(_mm256_div_pd(fd, width));
+        const Quad px = Quad(_mm256_add_pd(_mm256_sub_pd(fd, _mm256_mul_pd(row, width)), ox));
+        const Quad py = Quad(_mm256_add_pd(row, oy));
+        const Quad vx = px - c.x, vy = py - c.y;
+        const Quad len = sqrt4(vx * vx + vy * vy);
+        const Quad side = (tan.x * vy - tan.y * vx) / (len * tan_len);
+        __builtin_memcpy(k.x + g, &px, sizeof px);
+        __builtin_memcpy(k.y + g, &py, sizeof py);
+        __builtin_memcpy(k.len + g, &len, sizeof len);
+        __builtin_memcpy(k.side + g, &side, sizeof side);
+    }
+}
+#endif
+
 }  // namespace
 
 BoundaryParameters::BoundaryParameters(std::vector<BoundaryEntry> entries, std::vector<int32_t> minus_one_elsewhere)
@@ -133,7 +163,11 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
                 if (tan2 < 1e-12) return;
                 Candidates k;
                 if (!check_curves && lx >= 1 && ly >= 1 && lx + 1 < w && ly + 1 < h)
+#if defined(__AVX__)
+                    weigh_interior(shape, lx, ly, c, tan, tan_len, k);
+#else
                     weigh_candidates<false>(shape, lx, ly, rows, c, tan, tan_len, nullptr, k);
+#endif
                 else
                     weigh_candidates<true>(shape, lx, ly, rows, c, tan, tan_len, check_curves ? &traced : nullptr, k);
                 // y points down: a negative cross product is on the left.
