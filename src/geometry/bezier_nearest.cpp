@@ -237,7 +237,9 @@ namespace {
 // sum_i sum_j dot(c_i, d_j) B_i^3 B_j^2, and B_i^3 B_j^2 = C(3,i) C(2,j) / C(5,i+j) B_{i+j}^5,
 // with c_i = p_i - q and d_j = 3 (p_{j+1} - p_j). For V = double one point;
 // for a Quad or an Oct of them, lane by lane with the same operations in the
-// same order: the same bits.
+// same order: the same bits. Without `Scaled`, coefficient k is left
+// C(5, k) times too large (the sums before their division): the same signs,
+// which is all a sign count needs, and the same bits once divided.
 constexpr double kBinom5[6] = {1, 5, 10, 10, 5, 1};
 
 template <class V, bool Scaled = true>

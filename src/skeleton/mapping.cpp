@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "geometry/lanes.hpp"
-#include "raster/row_divider.hpp"
 
 #if defined(__AVX__)
 #include <immintrin.h>
@@ -36,56 +35,40 @@ struct Candidates {
     double x[12], y[12], len[12], side[12];
 };
 
-// `Checked`: the neighbourhood may leave the crop, or `traced` is given;
-// otherwise neither (the common case, without those tests).
-template <bool Checked>
-void weigh_candidates(const ShapeSkeleton& shape, int lx, int ly, const RowDivider& rows, Vec2 c, Vec2 tan,
-                      double tan_len, const BoundaryParameters* traced, Candidates& k) {
-    const int w = shape.mask.width, h = shape.mask.height;
-    for (int g = 0; g < 12; g += 4) {
-        // (The lanes are put together in registers: loading them from the
-        // scalars just stored would wait for the stores.)
-        double lane_x[4], lane_y[4];
-        for (int l = 0; l < 4; ++l) {
-            const int j = g + l, x = lx + j % 3 - 1, y = ly + j / 3 - 1;
-            int32_t f = -1;
-            if (j < 9 && (!Checked || (x >= 0 && y >= 0 && x < w && y < h))) f = shape.feature[size_t(y) * w + x];
-            if (Checked && f >= 0 && traced && traced->at(f).curve < 0) f = -1;
-            k.f[j] = f;
-            uint32_t fx = 0, fy = 0;
-            if (f >= 0) rows.split(uint32_t(f), fx, fy);
-            k.x[j] = lane_x[l] = double(int(fx) + shape.origin.x);
-            k.y[j] = lane_y[l] = double(int(fy) + shape.origin.y);
-        }
-        const Quad px = {lane_x[0], lane_x[1], lane_x[2], lane_x[3]};
-        const Quad py = {lane_y[0], lane_y[1], lane_y[2], lane_y[3]};
-        const Quad vx = px - c.x, vy = py - c.y;
-        const Quad len = sqrt4(vx * vx + vy * vy);
-        const Quad side = (tan.x * vy - tan.y * vx) / (len * tan_len);
-        __builtin_memcpy(k.len + g, &len, sizeof len);
-        __builtin_memcpy(k.side + g, &side, sizeof side);
-    }
+// Columns and rows, as doubles, of four consecutive raster indices of a
+// raster w wide: the index divided by the width and floored (exact: the
+// index and the width are integers far below 2^53, and a quotient just
+// below an integer is at least 1 / width from it), the column what is left.
+void split4(const int32_t* index, double w, Quad& column, Quad& row) {
+#if defined(__AVX__)
+    const Quad i = Quad(_mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(index))));
+    row = Quad(_mm256_floor_pd(__m256d(i / w)));
+#else
+    const Quad i = {double(index[0]), double(index[1]), double(index[2]), double(index[3])};
+    const Quad q = i / w;
+    row = Quad{std::floor(q[0]), std::floor(q[1]), std::floor(q[2]), std::floor(q[3])};
+#endif
+    column = i - row * w;
 }
 
-#if defined(__AVX__)
-// weigh_candidates<false> with the feature points' columns and rows found
-// four lanes at a time: the feature index converted to a double, divided by
-// the width and floored (exact: the index and the width are integers far
-// below 2^53, and a quotient just below an integer is at least 1 / width
-// from it), the column what is left. A lane without a feature point gets
-// some position; it is never chosen.
-void weigh_interior(const ShapeSkeleton& shape, int lx, int ly, Vec2 c, Vec2 tan, double tan_len, Candidates& k) {
-    const int w = shape.mask.width;
-    const int32_t* f0 = shape.feature.data() + size_t(ly - 1) * w + (lx - 1);
-    for (int j = 0; j < 9; ++j) k.f[j] = f0[size_t(j / 3) * size_t(w) + size_t(j % 3)];
-    k.f[9] = k.f[10] = k.f[11] = -1;
-    const __m256d width = _mm256_set1_pd(double(w));
-    const __m256d ox = _mm256_set1_pd(double(shape.origin.x)), oy = _mm256_set1_pd(double(shape.origin.y));
+// `Checked`: the neighbourhood may leave the crop, or `traced` is given;
+// otherwise neither (the common case, without those tests). A lane without
+// a feature point gets some position; it is never chosen.
+template <bool Checked>
+void weigh_candidates(const ShapeSkeleton& shape, int lx, int ly, Vec2 c, Vec2 tan, double tan_len,
+                      const BoundaryParameters* traced, Candidates& k) {
+    const int w = shape.mask.width, h = shape.mask.height;
+    for (int j = 0; j < 12; ++j) {
+        const int x = lx + j % 3 - 1, y = ly + j / 3 - 1;
+        int32_t f = -1;
+        if (j < 9 && (!Checked || (x >= 0 && y >= 0 && x < w && y < h))) f = shape.feature[size_t(y) * w + x];
+        if (Checked && f >= 0 && traced && traced->at(f).curve < 0) f = -1;
+        k.f[j] = f;
+    }
     for (int g = 0; g < 12; g += 4) {
-        const __m256d fd = _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(k.f + g)));
-        const __m256d row = _mm256_floor_pd(_mm256_div_pd(fd, width));
-        const Quad px = Quad(_mm256_add_pd(_mm256_sub_pd(fd, _mm256_mul_pd(row, width)), ox));
-        const Quad py = Quad(_mm256_add_pd(row, oy));
+        Quad column, row;
+        split4(k.f + g, double(w), column, row);
+        const Quad px = column + double(shape.origin.x), py = row + double(shape.origin.y);
         const Quad vx = px - c.x, vy = py - c.y;
         const Quad len = sqrt4(vx * vx + vy * vy);
         const Quad side = (tan.x * vy - tan.y * vx) / (len * tan_len);
@@ -95,7 +78,6 @@ void weigh_interior(const ShapeSkeleton& shape, int lx, int ly, Vec2 c, Vec2 tan
         __builtin_memcpy(k.side + g, &side, sizeof side);
     }
 }
-#endif
 
 }  // namespace
 
@@ -111,7 +93,6 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
     // Per skeleton curve, the ranges accumulated for each boundary curve it
     // maps to (slot[boundary curve] indexes `open`, -1 when untouched).
     std::vector<int> slot(shape.boundary_curves.size(), -1);
-    const RowDivider rows(uint32_t(std::max(w, 1)));
     std::vector<std::pair<int, BoundaryMapping>> open;
     std::vector<std::pair<int, BoundaryMapping>> ranges;  // every curve's, in curve order
     for (const auto& sc : shape.curves) {
@@ -163,13 +144,9 @@ void build_mapping(ShapeSkeleton& shape, const BoundaryParameters& traced) {
                 if (tan2 < 1e-12) return;
                 Candidates k;
                 if (!check_curves && lx >= 1 && ly >= 1 && lx + 1 < w && ly + 1 < h)
-#if defined(__AVX__)
-                    weigh_interior(shape, lx, ly, c, tan, tan_len, k);
-#else
-                    weigh_candidates<false>(shape, lx, ly, rows, c, tan, tan_len, nullptr, k);
-#endif
+                    weigh_candidates<false>(shape, lx, ly, c, tan, tan_len, nullptr, k);
                 else
-                    weigh_candidates<true>(shape, lx, ly, rows, c, tan, tan_len, check_curves ? &traced : nullptr, k);
+                    weigh_candidates<true>(shape, lx, ly, c, tan, tan_len, check_curves ? &traced : nullptr, k);
                 // y points down: a negative cross product is on the left.
                 // (A repeated feature point weighs what its first occurrence
                 // did: never strictly better.) The parameter q is looked up

@@ -33,6 +33,11 @@ RowCount uncovered_in_row(const uint8_t* mask, const Counter* d, int w) {
     Counter run = 0;
 #if defined(__AVX2__)
     if constexpr (sizeof(Counter) == 2) {
+        // Each 128-bit half's last word in all of that half's words.
+        auto half_lasts = [](__m256i v) {
+            const __m256i high = _mm256_shufflehi_epi16(v, 0xFF);
+            return _mm256_unpackhi_epi64(high, high);
+        };
         __m256i carry = _mm256_setzero_si256();
         const __m256i zero = _mm256_setzero_si256();
         for (; x + 16 <= w; x += 16) {
@@ -40,12 +45,11 @@ RowCount uncovered_in_row(const uint8_t* mask, const Counter* d, int w) {
             v = _mm256_add_epi16(v, _mm256_slli_si256(v, 2));
             v = _mm256_add_epi16(v, _mm256_slli_si256(v, 4));
             v = _mm256_add_epi16(v, _mm256_slli_si256(v, 8));
-            // Each half's last sum in all its words; the low half's moved up.
-            const __m256i lasts = _mm256_unpackhi_epi64(_mm256_shufflehi_epi16(v, 0xFF), _mm256_shufflehi_epi16(v, 0xFF));
+            // The low half's total added to the high half, then the carry.
+            const __m256i lasts = half_lasts(v);
             v = _mm256_add_epi16(v, _mm256_permute2x128_si256(lasts, lasts, 0x08));
             v = _mm256_add_epi16(v, carry);
-            const __m256i last = _mm256_unpackhi_epi64(_mm256_shufflehi_epi16(v, 0xFF), _mm256_shufflehi_epi16(v, 0xFF));
-            carry = _mm256_permute4x64_epi64(last, 0xFF);
+            carry = _mm256_permute4x64_epi64(half_lasts(v), 0xFF);
             const __m128i m8 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mask + x));
             const __m256i inside = _mm256_cmpeq_epi16(_mm256_cvtepu8_epi16(m8), zero);  // all ones: background
             const __m256i open = _mm256_andnot_si256(inside, _mm256_cmpeq_epi16(v, zero));
