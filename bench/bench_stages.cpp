@@ -32,7 +32,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "contour/fit.hpp"
@@ -57,8 +56,9 @@ namespace {
 
 const SkeletonOptions kOptions{};
 
-// The squared-distance raster the stages share (as the pipeline's RadiusField holds it).
-using Distance2 = std::remove_cvref_t<decltype(*RadiusField{}.distance2)>;
+// The squared-distance raster the stages share (the pipeline finds them from
+// the feature points instead; the stages take either).
+using Distance2 = std::vector<int32_t>;
 
 struct Input {
     std::string name;
@@ -279,7 +279,7 @@ void bm_vectorize(benchmark::State& state, size_t input) {
     const double T = kOptions.vector_T > 0 ? kOptions.vector_T : kOptions.T;
     for (auto _ : state) {
         for (auto& s : p.shapes) {
-            RadiusField radius{&s.d2, s.origin, s.crop.width};
+            RadiusField radius{s.d2, s.origin, s.crop.width};
             auto curves = vectorize_chains(s.chains, radius, T);
             benchmark::DoNotOptimize(curves.data());
         }

@@ -369,7 +369,8 @@ def main():
         f"- allocator, both sides: GLIBC_TUNABLES={os.environ.get('GLIBC_TUNABLES', '(default)')}",
         f"- repeats: {repeat} (peers: at most 3 above {BIG} pixels); medians; "
         f"{args.rounds} round(s) over all inputs, medians over the rounds",
-        "- our FT = feature_transform with squared distances (StageTimes.feature_transform_ms, summed "
+        "- our FT = feature_transform, the feature points (the pipeline finds a squared distance from "
+        "its feature point where a later stage asks; StageTimes.feature_transform_ms, summed "
         "over the shape crops); our skeleton = the whole single-threaded skeletonize_image "
         "(everything but PNG decoding); peers run on the whole image",
     ]

@@ -80,6 +80,15 @@ void expect_feature_transform_exact(const Mask& m, const std::string& what) {
     }
     EXPECT_EQ(bad, 0u) << what;
     EXPECT_EQ(bad_d2, 0u) << what;
+    // The squared distances the pipeline finds from the feature points.
+    const SquaredDistances from_features(ft, m.width);
+    size_t bad_found = 0;
+    for (size_t i = 0; i < ft.size(); ++i) {
+        const int x = int(i % size_t(m.width)), y = int(i / size_t(m.width));
+        bad_found += from_features[i] != truth[i];
+        bad_found += from_features.at(i, x, y) != truth[i];
+    }
+    EXPECT_EQ(bad_found, 0u) << what;
 }
 
 PipelineOptions default_options() {
@@ -149,6 +158,26 @@ TEST(FeatureTransform, EqualsBruteForceOnRandomMasks) {
             ASSERT_EQ(feature_distance2(w, i, ft[i]), best) << "seed " << seed << " pixel " << i;
             ASSERT_EQ(m.data[ft[i]], 0);
         }
+    }
+}
+
+// The squared distances found from the feature points are the raster's,
+// also where the mask has no background at all (feature -1, distance 0), in
+// a one-column raster and in row 0.
+TEST(FeatureTransform, SquaredDistancesFromFeaturesEqualTheRaster) {
+    for (unsigned seed = 0; seed < 600; ++seed) {
+        const int w = 1 + seed % 29, h = 1 + (seed / 29) % 17;
+        Mask m = random_mask(w, h, seed % 7 == 0 ? 1.0 : 0.5 + 0.4 * ((seed * 31) % 100) / 100.0, seed);
+        std::vector<int32_t> d2;
+        const std::vector<int32_t> ft = feature_transform(m, &d2);
+        const SquaredDistances raster(d2), found(ft, w);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const size_t i = size_t(y) * w + x;
+                ASSERT_EQ(found[i], d2[i]) << "seed " << seed << " pixel " << x << "," << y;
+                ASSERT_EQ(found.at(i, x, y), d2[i]) << "seed " << seed << " pixel " << x << "," << y;
+                ASSERT_EQ(raster.at(i, x, y), d2[i]);
+            }
     }
 }
 

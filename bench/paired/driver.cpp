@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
+void sf_b_prepare(char**);
 void* sf_a_load(const char*);
 void* sf_b_load(const char*);
 void sf_a_run(void*, double*);
@@ -20,6 +21,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: paired_times PAIRS FILE...\n");
         return 2;
     }
+    // The allocator settings of the satinflow program and of
+    // satinflow_stage_times (the working tree's), for both sides.
+    sf_b_prepare(argv);
     const int pairs = std::atoi(argv[1]);
     const char* names[8] = {"contour", "feature_transform", "medial_axis", "thinning",
                             "pruning", "vectorization",     "mapping",     "skeleton"};

@@ -5,11 +5,16 @@
 
 #include "raster/image_io.hpp"
 #include "satinflow/pipeline.hpp"
+#include "util/process_setup.hpp"
 
 #define SIDE_FN2(side, name) side##_##name
 #define SIDE_FN(side, name) SIDE_FN2(side, name)
 
 using namespace satinflow;
+
+// The satinflow program's process settings (allocator), as this side's
+// library makes them; may start the program again (exec).
+void SIDE_FN(SIDE, prepare)(char** argv) { prepare_process(argv); }
 
 // The image of a file, decoded by this side.
 void* SIDE_FN(SIDE, load)(const char* path) { return new Image(load_image(path, LoadOptions{})); }

@@ -25,6 +25,11 @@ public:
         x = uint32_t((unsigned __int128)low * w_ >> 64);
     }
 
+    // index / width alone.
+    uint32_t row(uint32_t index) const {
+        return w_ == 1 ? index : uint32_t((unsigned __int128)m_ * index >> 64);
+    }
+
 private:
     uint32_t w_;
     uint64_t m_;

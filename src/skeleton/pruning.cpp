@@ -19,7 +19,7 @@ struct EndBranch {
     bool short_enough = false;
 };
 
-std::optional<EndBranch> end_branch(const FlatGraph& g, int chain, const std::vector<int32_t>& distance2, int w,
+std::optional<EndBranch> end_branch(const FlatGraph& g, int chain, const SquaredDistances& distance2, int w,
                                     double s) {
     const FlatGraph::Chain& c = g.chains[size_t(chain)];
     if (c.loop()) return std::nullopt;
@@ -27,7 +27,7 @@ std::optional<EndBranch> end_branch(const FlatGraph& g, int chain, const std::ve
     const auto& b = g.nodes[size_t(c.to)];
     if ((a.kind == NodeKind::end) == (b.kind == NodeKind::end)) return std::nullopt;
     const bool end_first = a.kind == NodeKind::end;
-    auto d2 = [&](Pixel p) { return distance2[size_t(p.y) * w + p.x]; };
+    auto d2 = [&](Pixel p) { return distance2.at(size_t(p.y) * w + p.x, p.x, p.y); };
     const std::span<const Pixel> pixels = g.pixels(c);
     const Pixel ep = end_first ? pixels.front() : pixels.back();
     const Pixel bp = end_first ? pixels.back() : pixels.front();
@@ -70,7 +70,7 @@ std::vector<int32_t> changed_neighbourhoods(const Mask& skel, const std::vector<
 // The end branches of g that `take` accepts, by junction (ascending), each
 // junction's in chain order.
 template <class Take>
-void end_branches_by_junction(const FlatGraph& g, const std::vector<int32_t>& distance2, int w, double s,
+void end_branches_by_junction(const FlatGraph& g, const SquaredDistances& distance2, int w, double s,
                               Take&& take, std::vector<EndBranch>& out) {
     out.clear();
     for (int c = 0; c < int(g.chains.size()); ++c)
@@ -81,7 +81,7 @@ void end_branches_by_junction(const FlatGraph& g, const std::vector<int32_t>& di
 
 }  // namespace
 
-PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, double s,
+PruneStats prune_branches(Mask& skel, const SquaredDistances& distance2, double s,
                           GraphWorkspace* workspace) {
     PruneStats st;
     const int w = skel.width;
@@ -131,7 +131,7 @@ PruneStats prune_branches(Mask& skel, const std::vector<int32_t>& distance2, dou
     return st;
 }
 
-PruneStats prune_square_ends(Mask& skel, const std::vector<int32_t>& distance2, double s,
+PruneStats prune_square_ends(Mask& skel, const SquaredDistances& distance2, double s,
                              GraphWorkspace* workspace) {
     PruneStats st;
     st.sweeps = 1;

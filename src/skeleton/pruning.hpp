@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "satinflow/image.hpp"
+#include "skeleton/feature_transform.hpp"
 
 namespace satinflow {
 
@@ -25,7 +26,7 @@ struct GraphWorkspace;
 // `workspace` (optional) is reused by the graph builds of the sweeps, and
 // holds the graph of the skeleton as it is left (the last sweep builds it
 // anyway): expand(workspace->graph) gives it.
-PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
+PruneStats prune_branches(Mask& skeleton, const SquaredDistances& distance2, double s,
                           GraphWorkspace* workspace = nullptr);
 
 // The extra pruning of square ends (thesis 4.3.1), one sweep: at a junction
@@ -34,7 +35,7 @@ PruneStats prune_branches(Mask& skeleton, const std::vector<int32_t>& distance2,
 // A `workspace` that has built a graph must hold the graph of the skeleton
 // as it is on entry (as prune_branches leaves it), which spares building
 // it; it holds the graph of the skeleton as it is left.
-PruneStats prune_square_ends(Mask& skeleton, const std::vector<int32_t>& distance2, double s,
+PruneStats prune_square_ends(Mask& skeleton, const SquaredDistances& distance2, double s,
                              GraphWorkspace* workspace = nullptr);
 
 }  // namespace satinflow

@@ -72,7 +72,7 @@ RowCount uncovered_in_row(const uint8_t* mask, const Counter* d, int w) {
 // of background, so no disk reaches the crop's edge (a disk holds no
 // background pixel) and its intervals need no clamping.
 template <class Counter, bool Framed>
-double error_of(const Mask& shape, std::span<const int32_t> centres, const std::vector<int32_t>& distance2) {
+double error_of(const Mask& shape, std::span<const int32_t> centres, const SquaredDistances& distance2) {
     const int w = shape.width, h = shape.height;
     const size_t stride = size_t(w) + 1;
     std::vector<Counter> diff(stride * h, 0);
@@ -93,12 +93,12 @@ double error_of(const Mask& shape, std::span<const int32_t> centres, const std::
     constexpr size_t kAhead = 16;
     const RowDivider rows(uint32_t(std::max(w, 1)));  // a centre's column and row without a division
     for (size_t k = 0; k < centres.size(); ++k) {
-        if (k + kAhead < centres.size()) __builtin_prefetch(distance2.data() + centres[k + kAhead]);
+        if (k + kAhead < centres.size()) distance2.prefetch(size_t(centres[k + kAhead]));
         const int32_t i = centres[k];
         uint32_t ux, uy;
         rows.split(uint32_t(i), ux, uy);
         const int y = int(uy), x = int(ux);
-        const int64_t d = distance2[size_t(i)];  // widened for the row arithmetic
+        const int64_t d = distance2.at(size_t(i), x, y);  // widened for the row arithmetic
         // Row dy of the disk spans |dx| <= half(dy), the largest half with
         // half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
         // doubles (d < 2^52, and the square root of an integer is never
@@ -128,7 +128,7 @@ double error_of(const Mask& shape, std::span<const int32_t> centres, const std::
 }  // namespace
 
 double reconstruction_error(const Mask& shape, std::span<const int32_t> centres,
-                            const std::vector<int32_t>& distance2) {
+                            const SquaredDistances& distance2) {
     // A pixel is in at most as many disks as there are centres: fewer than
     // 2^16 lets the counters be 16 bits, half the memory.
     const bool small = centres.size() < std::numeric_limits<uint16_t>::max();
@@ -139,7 +139,7 @@ double reconstruction_error(const Mask& shape, std::span<const int32_t> centres,
                  : error_of<int32_t, false>(shape, centres, distance2);
 }
 
-double reconstruction_error(const Mask& shape, const Mask& skeleton, const std::vector<int32_t>& distance2) {
+double reconstruction_error(const Mask& shape, const Mask& skeleton, const SquaredDistances& distance2) {
     const int w = skeleton.width, h = skeleton.height;
     // The skeleton's pixels in raster order.
     std::vector<int32_t> centres;

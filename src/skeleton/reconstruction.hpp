@@ -8,16 +8,17 @@
 #include <vector>
 
 #include "satinflow/image.hpp"
+#include "skeleton/feature_transform.hpp"
 
 namespace satinflow {
 
 double reconstruction_error(const Mask& shape, const Mask& skeleton,
-                            const std::vector<int32_t>& distance2);
+                            const SquaredDistances& distance2);
 
 // The same for the skeleton pixels `centres` (crop indices; repeats allowed),
 // in any order; an order where consecutive pixels are neighbours (along the
 // skeleton's chains) is the fast one.
 double reconstruction_error(const Mask& shape, std::span<const int32_t> centres,
-                            const std::vector<int32_t>& distance2);
+                            const SquaredDistances& distance2);
 
 }  // namespace satinflow

@@ -218,9 +218,11 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     fit_boundaries(s, o, curve_of, q_entries);
     s.times.contour_ms = clock.lap();
 
-    // 2. Feature transform.
-    std::vector<int32_t> d2;
-    s.feature = feature_transform(crop, &d2);
+    // 2. Feature transform. (The squared distances to the background, which
+    // the later stages ask for at the skeleton's pixels and few others, are
+    // found from the feature points.)
+    s.feature = feature_transform(crop);
+    const SquaredDistances d2(s.feature, w);
     s.times.feature_transform_ms = clock.lap();
 
     // 3. Integer medial axis with the boundary-ID rule.
@@ -249,9 +251,8 @@ ShapeSkeleton skeletonize_shape(Mask shape_mask, Pixel origin, const SkeletonOpt
     s.times.pruning_ms = clock.lap();
 
     // 6. Vectorization.
-    RadiusField radius{&d2, origin, w};
+    RadiusField radius{d2, origin, w};
     s.curves = vectorize_chains(s.chains, radius, o.vector_T > 0 ? o.vector_T : o.T);
-    std::vector<int32_t>().swap(d2);
     s.times.vectorization_ms = clock.lap();
 
     // 8. Boundary-skeleton mapping.

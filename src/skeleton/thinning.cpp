@@ -278,7 +278,7 @@ void thin_to_one_pixel(Mask& k, std::vector<int32_t> live, std::vector<int32_t>*
     thin_rounds(k, std::move(live), false, removed);
 }
 
-Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,
+Mask thin_skeleton(const Mask& shape, const Mask& anchors, const SquaredDistances& distance2,
                    int shape_holes) {
     const int w = shape.width, h = shape.height;
     if (shape_holes >= 0) {

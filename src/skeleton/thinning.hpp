@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "satinflow/image.hpp"
+#include "skeleton/feature_transform.hpp"
 
 namespace satinflow {
 
@@ -39,7 +40,7 @@ void thin_to_one_pixel(Mask& m, std::vector<int32_t> pixels, std::vector<int32_t
 // thinned on its own when it already has the shape's topology after its
 // background-free holes are filled (see axis_topology.hpp), which is the
 // common case and much cheaper; -1 always thins the whole shape.
-Mask thin_skeleton(const Mask& shape, const Mask& anchors, const std::vector<int32_t>& distance2,
+Mask thin_skeleton(const Mask& shape, const Mask& anchors, const SquaredDistances& distance2,
                    int shape_holes = -1);
 
 }  // namespace satinflow

@@ -11,17 +11,20 @@
 #include <vector>
 
 #include "satinflow/skeleton.hpp"
+#include "skeleton/feature_transform.hpp"
 
 namespace satinflow {
 
 struct RadiusField {
-    const std::vector<int32_t>* distance2 = nullptr;  // squared distance, crop-indexed
-    Pixel origin;                                      // crop origin
-    int width = 0;                                     // crop width
+    SquaredDistances distance2;  // crop-indexed
+    Pixel origin;                // crop origin
+    int width = 0;               // crop width
     size_t index(Pixel p) const { return size_t(p.y - origin.y) * width + (p.x - origin.x); }
-    double at(Pixel p) const { return std::sqrt(double((*distance2)[index(p)])); }
+    double at(Pixel p) const {
+        return std::sqrt(double(distance2.at(index(p), p.x - origin.x, p.y - origin.y)));
+    }
     // A hint to the cache that at(p) will be asked for soon.
-    void prefetch(Pixel p) const { __builtin_prefetch(distance2->data() + index(p)); }
+    void prefetch(Pixel p) const { distance2.prefetch(index(p)); }
 };
 
 // Chains in working-image pixels; curves get ids from 0 in chain order.
