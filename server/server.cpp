@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "api.hpp"
+#include "listen_backlog.hpp"
 #include "satinflow/error.hpp"
 
 namespace satinflow::server {
@@ -75,6 +76,9 @@ void Server::start() {
     if (m.port <= 0)
         throw std::runtime_error("cannot listen on " + o.host + ":" + std::to_string(o.port) +
                                  " (in use, or not an address of this machine)");
+    // (The library listens with a backlog of 5 connections: see
+    // listen_backlog.hpp.)
+    widen_listen_backlog(m.port);
     m.thread = std::thread([&m] {
         m.http.listen_after_bind();
         m.listening_done = true;

@@ -6,7 +6,13 @@
 // options and the design store on their own.
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <fcntl.h>
 #include <httplib.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -20,6 +26,7 @@
 #include <vector>
 
 #include "design_store.hpp"
+#include "listen_backlog.hpp"
 #include "satinflow/geometry.hpp"
 #include "api_error.hpp"
 #include "raster/image_size.hpp"
@@ -404,6 +411,56 @@ TEST_F(ServerTest, SixteenConcurrentUploadsAreAllAnswered) {
     EXPECT_EQ(std::unique(ids.begin(), ids.end()), ids.end());
     auto c = client(port());
     for (const auto& id : ids) EXPECT_EQ(c->Get("/api/designs/" + id + "/design.dst")->status, 200);
+}
+
+// How many of n connections to a socket that listens on the loopback at
+// `address` (and never accepts) get through their handshake: a connection
+// the kernel has no room for in the socket's queue has its SYN dropped and
+// waits for the retry a second later, and the wait here is half of that.
+// The connections the listener holds are taken and closed after.
+int connections_through(int listener, const sockaddr_in& address, int n) {
+    std::vector<pollfd> fds;
+    for (int k = 0; k < n; ++k) {
+        const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+        ::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address);
+        fds.push_back({fd, POLLOUT, 0});
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    int through = 0;
+    for (auto& p : fds) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+        pollfd one = p;
+        int error = 1;
+        socklen_t length = sizeof error;
+        if (::poll(&one, 1, int(std::max<int64_t>(0, left.count()))) == 1 &&
+            ::getsockopt(p.fd, SOL_SOCKET, SO_ERROR, &error, &length) == 0 && error == 0)
+            ++through;
+    }
+    for (auto& p : fds) ::close(p.fd);
+    const int flags = ::fcntl(listener, F_GETFL);
+    ::fcntl(listener, F_SETFL, flags | O_NONBLOCK);
+    for (int fd; (fd = ::accept(listener, nullptr, nullptr)) >= 0;) ::close(fd);
+    ::fcntl(listener, F_SETFL, flags);
+    return through;
+}
+
+// A burst of connections is not left to the clients' SYN retries: a socket
+// listening with a backlog of 1 lets only a few of sixteen through at once,
+// and all of them once its backlog is widened.
+TEST(ServerLimits, WidenedBacklogTakesABurstOfConnections) {
+    const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(listener, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    ASSERT_EQ(::listen(listener, 1), 0);
+    socklen_t length = sizeof address;
+    ASSERT_EQ(::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length), 0);
+    EXPECT_LT(connections_through(listener, address, 16), 16);  // (the premise)
+    EXPECT_EQ(widen_listen_backlog(ntohs(address.sin_port)), 1);
+    EXPECT_EQ(connections_through(listener, address, 16), 16);
+    ::close(listener);
 }
 
 TEST(ServerLimits, OversizedBodyIs413) {
