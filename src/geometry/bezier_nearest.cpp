@@ -405,6 +405,28 @@ bool only_root_at(const std::array<double, 6>& coef, double r) {
     return true;
 }
 
+// only_root_at in every lane of V at once, from the coefficients as
+// nearest_conditions_of leaves them without `Scaled` (each lane divided as
+// one point's are, then the same operations in the same order: the same
+// verdict in every lane). M: the lanes' mask type.
+template <class V, class M>
+M only_roots_at(const V (&undivided)[6], V r) {
+    V row[6];
+    for (int k = 0; k < 6; ++k) row[k] = undivided[k] / kBinom5[k];
+    const V u = 1.0 - r;
+    V left[5];
+    left[0] = row[0];
+    for (int level = 1; level <= 5; ++level) {
+        for (int k = 0; k + level <= 5; ++k) row[k] = u * row[k] + r * row[k + 1];
+        if (level < 5) left[level] = row[0];
+    }
+    const V zero{};
+    M ok = left[0] < zero;
+    for (int k = 1; k < 5; ++k) ok &= left[k] < zero;
+    for (int k = 1; k < 6; ++k) ok &= row[k] > zero;
+    return ok;
+}
+
 // Whether the polynomial with Bernstein coefficients b (degree 4) stays
 // above m on [0, 1]: when every coefficient is, it does; otherwise the two
 // halves are looked at (up to `depth` times), as their coefficients bound
@@ -722,11 +744,12 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
                 __builtin_memcpy(t.data() + at, &st[g].t, sizeof(Lanes));
                 continue;
             }
+            // Otherwise only_root_at for all the lanes at once.
+            const LaneMask only_root = only_roots_at<Lanes, LaneMask>(blocks[g].coef, st[g].t);
             for (int lane = 0; lane < kLanes; ++lane) {
                 const size_t i = at + size_t(lane);
                 const double r = st[g].t[lane];
-                const bool certified = blocks[g].changes[lane] == 1 || only_root_at(blocks[g].coef_of(lane), r) ||
-                                       minimum_at(c, q[i], r);
+                const bool certified = blocks[g].changes[lane] == 1 || only_root[lane] != 0 || minimum_at(c, q[i], r);
                 t[i] = certified ? r : nearest_point(c, q[i]).t;
             }
         }
