@@ -387,32 +387,13 @@ double newton_root(const NewtonPolynomial& poly, Vec2 q, double t0) {
 // perhaps one root next to r, and f > 0 on (r, 1] but perhaps one next to r,
 // with one sign change in all: one root. This certifies what a sign count of
 // the whole polynomial cannot when it has spurious changes.
-bool only_root_at(const std::array<double, 6>& coef, double r) {
-    double row[6];
-    for (int k = 0; k < 6; ++k) row[k] = coef[k];
-    const double u = 1.0 - r;
-    double left[5];
-    left[0] = row[0];
-    for (int level = 1; level <= 5; ++level) {
-        for (int k = 0; k + level <= 5; ++k) row[k] = u * row[k] + r * row[k + 1];
-        if (level < 5) left[level] = row[0];
-    }
-    // row[k] is now the right piece's coefficient k (row[0] = f(r)).
-    for (int k = 0; k < 5; ++k)
-        if (!(left[k] < 0)) return false;
-    for (int k = 1; k < 6; ++k)
-        if (!(row[k] > 0)) return false;
-    return true;
-}
-
-// only_root_at in every lane of V at once, from the coefficients as
-// nearest_conditions_of leaves them without `Scaled` (each lane divided as
-// one point's are, then the same operations in the same order: the same
-// verdict in every lane). M: the lanes' mask type.
+// V is a double or a lane-full of polynomials (M: their mask type), every
+// lane with the same operations in the same order: the same verdict as one
+// alone.
 template <class V, class M>
-M only_roots_at(const V (&undivided)[6], V r) {
+M only_roots_at(const V (&coef)[6], V r) {
     V row[6];
-    for (int k = 0; k < 6; ++k) row[k] = undivided[k] / kBinom5[k];
+    for (int k = 0; k < 6; ++k) row[k] = coef[k];
     const V u = 1.0 - r;
     V left[5];
     left[0] = row[0];
@@ -420,11 +401,18 @@ M only_roots_at(const V (&undivided)[6], V r) {
         for (int k = 0; k + level <= 5; ++k) row[k] = u * row[k] + r * row[k + 1];
         if (level < 5) left[level] = row[0];
     }
+    // row[k] is now the right piece's coefficient k (row[0] = f(r)).
     const V zero{};
     M ok = left[0] < zero;
     for (int k = 1; k < 5; ++k) ok &= left[k] < zero;
     for (int k = 1; k < 6; ++k) ok &= row[k] > zero;
     return ok;
+}
+
+bool only_root_at(const std::array<double, 6>& coef, double r) {
+    double c[6];
+    for (int k = 0; k < 6; ++k) c[k] = coef[size_t(k)];
+    return only_roots_at<double, bool>(c, r);
 }
 
 // Whether the polynomial with Bernstein coefficients b (degree 4) stays
@@ -744,8 +732,11 @@ void nearest_parameters_near(const Bezier& c, std::span<const Vec2> q, std::span
                 __builtin_memcpy(t.data() + at, &st[g].t, sizeof(Lanes));
                 continue;
             }
-            // Otherwise only_root_at for all the lanes at once.
-            const LaneMask only_root = only_roots_at<Lanes, LaneMask>(blocks[g].coef, st[g].t);
+            // Otherwise only_root_at for all the lanes at once (their
+            // coefficients divided as coef_of divides them).
+            Lanes divided[6];
+            for (int k = 0; k < 6; ++k) divided[k] = blocks[g].coef[k] / kBinom5[k];
+            const LaneMask only_root = only_roots_at<Lanes, LaneMask>(divided, st[g].t);
             for (int lane = 0; lane < kLanes; ++lane) {
                 const size_t i = at + size_t(lane);
                 const double r = st[g].t[lane];
