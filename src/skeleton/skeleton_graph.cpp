@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <span>
 #include <utility>
 
@@ -10,6 +11,22 @@
 namespace satinflow {
 
 namespace {
+
+// The first k >= i below n with p[k] != value, or n: thirty-two bytes at a
+// time where the processor has AVX2 (the slots' degrees are 2 nearly
+// everywhere, and only the others start nodes).
+int next_not(const uint8_t* p, int i, int n, uint8_t value) {
+#if defined(__AVX2__)
+    const __m256i v = _mm256_set1_epi8(char(value));
+    for (; i + 32 <= n; i += 32) {
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + i));
+        if (const uint32_t other = ~uint32_t(_mm256_movemask_epi8(_mm256_cmpeq_epi8(b, v))))
+            return i + std::countr_zero(other);
+    }
+#endif
+    while (i < n && p[i] == value) ++i;
+    return i;
+}
 
 // The skeleton's pixels in raster order, known by their slot (their rank in
 // that order), and per slot the slots of its skeleton neighbours in
@@ -183,8 +200,9 @@ void build_flat_graph(const Mask& s, GraphWorkspace& ws, bool only_removed, cons
         node_slots.insert(node_slots.end(), members.begin(), members.end());
         g.nodes.push_back(n);
     };
-    for (int i = 0; i < n_pixels; ++i) {
-        if (node_slot[i] != -1 || degree_slot[i] == 2) continue;
+    for (int i = next_not(degree_slot.data(), 0, n_pixels, 2); i < n_pixels;
+         i = next_not(degree_slot.data(), i + 1, n_pixels, 2)) {
+        if (node_slot[i] != -1) continue;
         const int id = int(g.nodes.size());
         node_slot[i] = id;
         if (degree_slot[i] < 2) {
@@ -327,8 +345,9 @@ void build_flat_graph(const Mask& s, GraphWorkspace& ws, bool only_removed, cons
             g.node_chains[size_t(n.first_chain + n.chain_count++)] = id;
         }
     }
-    // Pure loops: what is left.
-    for (int i = 0; i < n_pixels; ++i) {
+    // Pure loops: what is left (the slots not visited, found many at a time).
+    for (int i = next_pixel(visited_slot.data(), 0, n_pixels, false); i < n_pixels;
+         i = next_pixel(visited_slot.data(), i + 1, n_pixels, false)) {
         if (visited_slot[i] || node_slot[i] >= 0) continue;
         const int first = int(g.chain_pixels.size());
         push(i);
