@@ -3,6 +3,10 @@
 #include <array>
 #include <chrono>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "contour/fit.hpp"
 #include "contour/trace.hpp"
 #include "raster/runs.hpp"
@@ -114,8 +118,15 @@ void count_topology(ShapeSkeleton& s, const GraphWorkspace& graph) {
     int64_t euler = 0;
     for (size_t k = 0; k < graph.pixels.size(); ++k) {
         if (!graph.alive[k]) continue;
+        const std::array<int32_t, 8>& nb = graph.neighbours[k];
+#if defined(__AVX2__)
+        // (Bit d of the code from lane d: the sign bits of the neighbours' slots, -1 for none.)
+        const __m256i slots = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nb.data()));
+        const unsigned code = ~unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(slots))) & 0xffu;
+#else
         unsigned code = 0;
-        for (int d = 0; d < 8; ++d) code |= unsigned(graph.neighbours[k][size_t(d)] >= 0) << d;
+        for (int d = 0; d < 8; ++d) code |= unsigned(nb[size_t(d)] >= 0) << d;
+#endif
         euler += kEulerShare[code];
     }
     s.cycles = s.components - int(euler);
