@@ -348,7 +348,7 @@ void build_flat_graph(const Mask& s, GraphWorkspace& ws, bool only_removed, cons
     // Pure loops: what is left (the slots not visited, found many at a time).
     for (int i = next_pixel(visited_slot.data(), 0, n_pixels, false); i < n_pixels;
          i = next_pixel(visited_slot.data(), i + 1, n_pixels, false)) {
-        if (visited_slot[i] || node_slot[i] >= 0) continue;
+        if (node_slot[i] >= 0) continue;
         const int first = int(g.chain_pixels.size());
         push(i);
         visited_slot[i] = 1;
