@@ -25,7 +25,7 @@ std::string make_file(const StoredDesign& s, std::string_view name) {
     if (name == "design.svg") return design_to_svg(d);
     if (name == "design.json") return dump_file(design_to_json(d));
     if (name == "preview.png") return preview_png(d.stitches, s.options.preview);
-    if (name == "skeleton.json") return dump_file(skeleton_to_json(s.skeleton->result()));
+    if (name == "skeleton.json") return skeleton_data_file(s.skeleton->result());
     throw std::logic_error("no maker for " + std::string(name));
 }
 

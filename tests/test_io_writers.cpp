@@ -10,6 +10,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -32,6 +33,9 @@ using satinflow::test::count_of;
 using satinflow::test::read_text;
 
 namespace {
+
+// The data file read back as values (what the checks below look into).
+json skeleton_to_json(const SkeletonResult& r) { return json::parse(skeleton_data_file(r)); }
 
 // One shape: the square x 12..14, y 22..24 of a 40x40 working image (input
 // 20x20, scale 2), cropped at origin (10, 20) with 2 px of background.
@@ -337,7 +341,53 @@ TEST(SkeletonJson, Deterministic) {
     b.load_ms = 99;
     b.wall_ms = 1234.5;
     b.shapes[0].times.mapping_ms = 42;
-    EXPECT_EQ(skeleton_to_json(a).dump(2), skeleton_to_json(b).dump(2));
+    EXPECT_EQ(skeleton_data_file(a), skeleton_data_file(b));
+}
+
+// The data file is written as text while it is produced; its bytes must be
+// nlohmann::json's own dump(1) of what it holds: members in name order, the
+// same layout, numbers and escapes (so reading it back and dumping it again
+// gives it back). An unsorted member, a wrong indent or a number written
+// another way would differ.
+void expect_dump_of_itself(const SkeletonResult& r, const std::string& what) {
+    const std::string text = skeleton_data_file(r);
+    ASSERT_FALSE(text.empty()) << what;
+    EXPECT_EQ(text.back(), '\n') << what;
+    const std::string again = json::parse(text).dump(1, ' ', false, json::error_handler_t::replace) + "\n";
+    // (Compared by hand: the texts are long, and a failure shows where they part.)
+    const auto [at, _] = std::mismatch(text.begin(), text.end(), again.begin(), again.end());
+    const size_t first = size_t(at - text.begin());
+    EXPECT_TRUE(text == again) << what << ": first difference at byte " << first << " of " << text.size() << ": \""
+                               << text.substr(first > 40 ? first - 40 : 0, 80) << "\" against \""
+                               << again.substr(first > 40 ? first - 40 : 0, 80) << "\"";
+}
+
+TEST(SkeletonJson, DataFileIsTheDumpOfItsValues) {
+    expect_dump_of_itself(make_result(), "fixture");
+    SkeletonResult odd = make_result();
+    odd.source = "a \"quoted\"\\ name\nwith\ttabs, \x01, caf\xc3\xa9 and a broken \xff byte.png";
+    odd.shapes[0].reconstruction_error = std::nan("");
+    odd.shapes[0].nodes[1].kind = NodeKind::branch;
+    odd.shapes[0].mapping[0][0].right = FeaturePoint{{13, 25}, 1, -0.00001};
+    odd.shapes[0].skeleton_vanished = true;
+    odd.shapes.push_back(odd.shapes[0]);
+    odd.shapes[1].contours.clear();
+    odd.shapes[1].mapping.assign(2, {});
+    expect_dump_of_itself(odd, "odd strings and values");
+    EXPECT_NE(skeleton_data_file(odd).find("\xef\xbf\xbd"), std::string::npos);  // U+FFFD for the broken byte
+    SkeletonResult empty;
+    expect_dump_of_itself(empty, "no shapes");
+
+    // Real skeletons: the sample B, and several shapes, one too small to keep a skeleton.
+    PipelineOptions o;
+    o.threads = 1;
+    expect_dump_of_itself(skeletonize_file(test::sample_image().string(), o), "sample");
+    Mask m = test::disk_mask(96, 30, 30, 20);
+    const Mask ring = test::ring_mask(96, 66, 62, 8, 22);
+    for (size_t i = 0; i < m.data.size(); ++i) m.data[i] |= ring.data[i];
+    m.at(90, 5) = 1;
+    m.at(91, 5) = 1;
+    expect_dump_of_itself(skeletonize_image(test::padded_image(m), o), "disk, ring and a speck");
 }
 
 TEST(SkeletonJson, Summary) {
@@ -705,7 +755,7 @@ TEST_F(Schema, Validation) {
     r.shapes[1].contours[0].hole = true;
     r.shapes[1].chains[0].from = r.shapes[1].chains[0].to = -1;
     r.shapes[1].mapping[0][0].right = FeaturePoint{{13, 25}, 1, 0.75};
-    write_file_atomic(dir_ / "data.json", skeleton_to_json(r).dump(1));
+    write_file_atomic(dir_ / "data.json", skeleton_data_file(r));
 
     const std::string script = R"PY(
 import json, re, sys

@@ -1,17 +1,20 @@
-// Builds the skeleton data file and the summary as nlohmann::json values.
-// Positions are working-image pixels (x = column, y = row, pixel centres at
-// integer coordinates). nlohmann::json keeps object keys sorted, so the dump
-// of a document depends on nothing but its content.
+// The skeleton data file, written as text while it is produced, and the
+// summary, built as nlohmann::json values. Positions are working-image pixels
+// (x = column, y = row, pixel centres at integer coordinates). Members come
+// sorted by name, so either text depends on nothing but its content.
 #include "io/skeleton_json.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "io/json_writer.hpp"
 
 namespace satinflow {
 
 using nlohmann::json;
 
-json json_number(double v) {
-    if (!std::isfinite(v)) return nullptr;
+double rounded4(double v) {
+    if (!std::isfinite(v)) return std::nan("");
     // Beyond this, 4 decimals are below a double's resolution anyway (and the
     // scaling below could overflow).
     if (std::fabs(v) >= 1e11) return v;
@@ -20,160 +23,239 @@ json json_number(double v) {
     return r;
 }
 
+json json_number(double v) {
+    const double r = rounded4(v);
+    if (std::isnan(r)) return nullptr;
+    return r;
+}
+
 namespace {
 
-json pixel_json(Pixel p) { return json::array({p.x, p.y}); }
+// The data file, member by member in the order nlohmann::json keeps them
+// (by name), so that the text is what building it as values and dump(1)
+// would give.
+class DataFile {
+public:
+    explicit DataFile(std::string& out) : w_(out, 1) {}
 
-json vec_json(Vec2 v) { return json::array({json_number(v.x), json_number(v.y)}); }
-
-json pixels_json(const std::vector<Pixel>& pixels) {
-    json a = json::array();
-    for (const Pixel& p : pixels) a.push_back(pixel_json(p));
-    return a;
-}
-
-json bezier_json(const Bezier& b) {
-    json a = json::array();
-    for (const Vec2& p : b.p) a.push_back(vec_json(p));
-    return a;
-}
-
-json doubles_json(const std::vector<double>& values) {
-    json a = json::array();
-    for (double v : values) a.push_back(json_number(v));
-    return a;
-}
-
-const char* node_kind_name(NodeKind k) { return k == NodeKind::branch ? "branch" : "end"; }
-
-json feature_json(const std::optional<FeaturePoint>& f) {
-    if (!f) return nullptr;
-    return json{{"pos", vec_json(f->pos)}, {"curve", f->curve}, {"q", json_number(f->q)}};
-}
-
-json contour_json(const Contour& c) {
-    json pixels = json::array();
-    for (const BoundaryPixel& bp : c.pixels)
-        pixels.push_back(json::array({bp.pos.x, bp.pos.y, bp.curve, json_number(bp.t)}));
-    return json{{"hole", c.hole}, {"pixels", std::move(pixels)}, {"curves", c.curves}};
-}
-
-json boundary_curve_json(const BoundaryCurve& bc) {
-    return json{{"id", bc.id},
-                {"contour", bc.contour},
-                {"first", bc.first},
-                {"count", bc.count},
-                {"control_points", bezier_json(bc.bezier)}};
-}
-
-json node_json(const SkeletonNode& n) {
-    return json{{"id", n.id},
-                {"kind", node_kind_name(n.kind)},
-                {"position", vec_json(n.position)},
-                {"pixels", pixels_json(n.pixels)},
-                {"chains", n.chains}};
-}
-
-json chain_json(const SkeletonChain& c) {
-    return json{{"id", c.id},
-                {"from", c.from},
-                {"to", c.to},
-                {"loop", c.loop()},
-                {"pixels", pixels_json(c.pixels)}};
-}
-
-json skeleton_curve_json(const SkeletonCurve& sc) {
-    return json{{"id", sc.id},
-                {"chain", sc.chain},
-                {"first", sc.first},
-                {"control_points", bezier_json(sc.bezier)},
-                {"t", doubles_json(sc.t)},
-                {"radius", doubles_json(sc.radius)}};
-}
-
-json mapping_json(const std::vector<std::vector<MappingSample>>& mapping) {
-    json per_curve = json::array();
-    for (const auto& samples : mapping) {
-        json a = json::array();
-        for (const MappingSample& s : samples)
-            a.push_back(json{{"t", json_number(s.t)},
-                             {"pixel", pixel_json(s.pixel)},
-                             {"left", feature_json(s.left)},
-                             {"right", feature_json(s.right)}});
-        per_curve.push_back(std::move(a));
+    void result(const SkeletonResult& r) {
+        w_.begin_object();
+        w_.key("format").value("satinflow-skeleton");
+        w_.key("image").begin_object();
+        w_.key("height").value(r.image_height);
+        w_.key("width").value(r.image_width);
+        w_.end_object();
+        w_.key("shapes").begin_array();
+        for (const ShapeSkeleton& s : r.shapes) shape(s);
+        w_.end_array();
+        w_.key("source").value(r.source);
+        w_.key("units").value("pixel");
+        w_.key("version").value(skeleton_json_version);
+        w_.key("working").begin_object();
+        w_.key("height").value(r.working_height);
+        w_.key("scale").value(rounded4(r.scale));
+        w_.key("width").value(r.working_width);
+        w_.end_object();
+        w_.end_object();
     }
-    return per_curve;
-}
 
-json boundary_mapping_json(const std::vector<std::vector<BoundaryMapping>>& mapping) {
-    json per_curve = json::array();
-    for (const auto& entries : mapping) {
-        json a = json::array();
-        for (const BoundaryMapping& m : entries)
-            a.push_back(json{{"skeleton_curve", m.skeleton_curve},
-                             {"t", json::array({json_number(m.t_min), json_number(m.t_max)})},
-                             {"q", json::array({json_number(m.q_min), json_number(m.q_max)})},
-                             {"samples", m.samples}});
-        per_curve.push_back(std::move(a));
+private:
+    void number(double v) { w_.value(rounded4(v)); }
+    void pixel(Pixel p) { w_.begin_array().value(p.x).value(p.y).end_array(); }
+    void vec(Vec2 v) {
+        w_.begin_array();
+        number(v.x);
+        number(v.y);
+        w_.end_array();
     }
-    return per_curve;
-}
+    void pixels(const std::vector<Pixel>& ps) {
+        w_.begin_array();
+        for (const Pixel& p : ps) pixel(p);
+        w_.end_array();
+    }
+    void bezier(const Bezier& b) {
+        w_.begin_array();
+        for (const Vec2& p : b.p) vec(p);
+        w_.end_array();
+    }
+    void doubles(const std::vector<double>& values) {
+        w_.begin_array();
+        for (double v : values) number(v);
+        w_.end_array();
+    }
+    void ints(const std::vector<int>& values) {
+        w_.begin_array();
+        for (int v : values) w_.value(v);
+        w_.end_array();
+    }
+    void feature(const std::optional<FeaturePoint>& f) {
+        if (!f) {
+            w_.null();
+            return;
+        }
+        w_.begin_object();
+        w_.key("curve").value(f->curve);
+        w_.key("pos");
+        vec(f->pos);
+        w_.key("q");
+        number(f->q);
+        w_.end_object();
+    }
 
-json shape_json(const ShapeSkeleton& s) {
-    json contours = json::array();
-    for (const Contour& c : s.contours) contours.push_back(contour_json(c));
-    json boundary_curves = json::array();
-    for (const BoundaryCurve& bc : s.boundary_curves) boundary_curves.push_back(boundary_curve_json(bc));
-    json nodes = json::array();
-    for (const SkeletonNode& n : s.nodes) nodes.push_back(node_json(n));
-    json chains = json::array();
-    for (const SkeletonChain& c : s.chains) chains.push_back(chain_json(c));
-    json curves = json::array();
-    for (const SkeletonCurve& sc : s.curves) curves.push_back(skeleton_curve_json(sc));
+    void shape(const ShapeSkeleton& s) {
+        w_.begin_object();
+        w_.key("area").value(s.area);
+        w_.key("boundary_curves").begin_array();
+        for (const BoundaryCurve& bc : s.boundary_curves) {
+            w_.begin_object();
+            w_.key("contour").value(bc.contour);
+            w_.key("control_points");
+            bezier(bc.bezier);
+            w_.key("count").value(bc.count);
+            w_.key("first").value(bc.first);
+            w_.key("id").value(bc.id);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("boundary_mapping").begin_array();
+        for (const auto& entries : s.boundary_mapping) {
+            w_.begin_array();
+            for (const BoundaryMapping& m : entries) {
+                w_.begin_object();
+                w_.key("q").begin_array();
+                number(m.q_min);
+                number(m.q_max);
+                w_.end_array();
+                w_.key("samples").value(m.samples);
+                w_.key("skeleton_curve").value(m.skeleton_curve);
+                w_.key("t").begin_array();
+                number(m.t_min);
+                number(m.t_max);
+                w_.end_array();
+                w_.end_object();
+            }
+            w_.end_array();
+        }
+        w_.end_array();
+        w_.key("branch_points").value(s.branch_points);
+        w_.key("chains").begin_array();
+        for (const SkeletonChain& c : s.chains) {
+            w_.begin_object();
+            w_.key("from").value(c.from);
+            w_.key("id").value(c.id);
+            w_.key("loop").value(c.loop());
+            w_.key("pixels");
+            pixels(c.pixels);
+            w_.key("to").value(c.to);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("components").value(s.components);
+        w_.key("contours").begin_array();
+        for (const Contour& c : s.contours) {
+            w_.begin_object();
+            w_.key("curves");
+            ints(c.curves);
+            w_.key("hole").value(c.hole);
+            w_.key("pixels").begin_array();
+            for (const BoundaryPixel& bp : c.pixels) {
+                w_.begin_array().value(bp.pos.x).value(bp.pos.y).value(bp.curve);
+                number(bp.t);
+                w_.end_array();
+            }
+            w_.end_array();
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("cycles").value(s.cycles);
+        w_.key("end_points").value(s.end_points);
+        w_.key("holes").value(s.holes);
+        w_.key("index").value(s.index);
+        w_.key("mapping").begin_array();
+        for (const auto& samples : s.mapping) {
+            w_.begin_array();
+            for (const MappingSample& m : samples) {
+                w_.begin_object();
+                w_.key("left");
+                feature(m.left);
+                w_.key("pixel");
+                pixel(m.pixel);
+                w_.key("right");
+                feature(m.right);
+                w_.key("t");
+                number(m.t);
+                w_.end_object();
+            }
+            w_.end_array();
+        }
+        w_.end_array();
+        w_.key("medial_axis");
+        pixels(s.medial_axis);
+        w_.key("nodes").begin_array();
+        for (const SkeletonNode& n : s.nodes) {
+            w_.begin_object();
+            w_.key("chains");
+            ints(n.chains);
+            w_.key("id").value(n.id);
+            w_.key("kind").value(n.kind == NodeKind::branch ? "branch" : "end");
+            w_.key("pixels");
+            pixels(n.pixels);
+            w_.key("position");
+            vec(n.position);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("origin");
+        pixel(s.origin);
+        w_.key("reconstruction_error");
+        number(s.reconstruction_error);
+        w_.key("skeleton_curves").begin_array();
+        for (const SkeletonCurve& sc : s.curves) {
+            w_.begin_object();
+            w_.key("chain").value(sc.chain);
+            w_.key("control_points");
+            bezier(sc.bezier);
+            w_.key("first").value(sc.first);
+            w_.key("id").value(sc.id);
+            w_.key("radius");
+            doubles(sc.radius);
+            w_.key("t");
+            doubles(sc.t);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("skeleton_pixels");
+        pixels(s.skeleton_pixels);
+        w_.key("skeleton_vanished").value(s.skeleton_vanished);
+        w_.end_object();
+    }
 
-    return json{{"index", s.index},
-                {"origin", pixel_json(s.origin)},
-                {"area", s.area},
-                {"holes", s.holes},
-                {"skeleton_vanished", s.skeleton_vanished},
-                {"end_points", s.end_points},
-                {"branch_points", s.branch_points},
-                {"components", s.components},
-                {"cycles", s.cycles},
-                {"reconstruction_error", json_number(s.reconstruction_error)},
-                {"contours", std::move(contours)},
-                {"boundary_curves", std::move(boundary_curves)},
-                {"medial_axis", pixels_json(s.medial_axis)},
-                {"skeleton_pixels", pixels_json(s.skeleton_pixels)},
-                {"nodes", std::move(nodes)},
-                {"chains", std::move(chains)},
-                {"skeleton_curves", std::move(curves)},
-                {"mapping", mapping_json(s.mapping)},
-                {"boundary_mapping", boundary_mapping_json(s.boundary_mapping)}};
-}
-
-// The header fields shared by both documents.
-void put_images(json& j, const SkeletonResult& r) {
-    j["source"] = r.source;
-    j["image"] = json{{"width", r.image_width}, {"height", r.image_height}};
-    j["working"] = json{{"width", r.working_width},
-                        {"height", r.working_height},
-                        {"scale", json_number(r.scale)}};
-}
+    JsonWriter w_;
+};
 
 }  // namespace
 
-json skeleton_to_json(const SkeletonResult& result) {
-    json j = json::object();
-    j["format"] = "satinflow-skeleton";
-    j["version"] = skeleton_json_version;
-    put_images(j, result);
-    j["units"] = "pixel";
-    json shapes = json::array();
-    for (const ShapeSkeleton& s : result.shapes) shapes.push_back(shape_json(s));
-    j["shapes"] = std::move(shapes);
-    return j;
+std::string skeleton_data_file(const SkeletonResult& result) {
+    std::string out;
+    // (About what the synthetic test shapes take a pixel of area.)
+    size_t area = 0;
+    for (const ShapeSkeleton& s : result.shapes) area += s.area;
+    out.reserve(4096 + 40 * area);
+    DataFile(out).result(result);
+    out.push_back('\n');
+    return out;
 }
+
+namespace {
+
+// The summary's header: the data file's fields of the same names.
+void put_images(json& j, const SkeletonResult& r) {
+    j["source"] = r.source;
+    j["image"] = json{{"width", r.image_width}, {"height", r.image_height}};
+    j["working"] = json{{"width", r.working_width}, {"height", r.working_height}, {"scale", json_number(r.scale)}};
+}
+
+}  // namespace
 
 json skeleton_summary_json(const SkeletonResult& result) {
     json j = json::object();

@@ -4,6 +4,8 @@
 // data file, docs/skeleton.schema.json.
 #pragma once
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "satinflow/pipeline.hpp"
@@ -13,15 +15,17 @@ namespace satinflow {
 // Version of the data file format ("version" field).
 inline constexpr int skeleton_json_version = 1;
 
-// The full data file. Doubles are rounded to 4 decimals; the same result
-// always gives the same document (and the same dump()).
-nlohmann::json skeleton_to_json(const SkeletonResult& result);
+// The full data file's bytes (pretty-printed, one space a level, and a final
+// newline). Doubles are rounded to 4 decimals; the same result always gives
+// the same bytes.
+std::string skeleton_data_file(const SkeletonResult& result);
 
 // The short summary: per-shape counts and the timings of the run.
 nlohmann::json skeleton_summary_json(const SkeletonResult& result);
 
 // A double rounded to 4 decimals for output; -0 becomes 0 and non-finite
-// values become null.
+// values become null (NaN from rounded4).
 nlohmann::json json_number(double v);
+double rounded4(double v);
 
 }  // namespace satinflow

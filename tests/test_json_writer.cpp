@@ -1,0 +1,174 @@
+// The streaming JSON writer against nlohmann::json's own dump: random
+// documents written both ways must give the same bytes, and misuse (members
+// out of name order, unbalanced nesting) must be refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/json_writer.hpp"
+
+using nlohmann::json;
+using satinflow::JsonWriter;
+
+namespace {
+
+// Doubles of every kind: integral, rounded to a few decimals, tiny, huge,
+// subnormal, negative zero, and any bit pattern (NaN and infinities too,
+// which dump() and the writer both write as null).
+double random_double(std::mt19937_64& rng) {
+    std::uniform_int_distribution<int> kind(0, 7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    switch (kind(rng)) {
+        case 0: return std::round(unit(rng) * 5000);
+        case 1: return std::round(unit(rng) * 1e8) / 1e4;
+        case 2: return unit(rng) * 1e-7;
+        case 3: return unit(rng) * 1e300;
+        case 4: return std::numeric_limits<double>::denorm_min() * double(rng() % 1000);
+        case 5: return -0.0;
+        case 6: {
+            const uint64_t bits = rng();
+            double d;
+            std::memcpy(&d, &bits, sizeof d);
+            return d;
+        }
+        default: return unit(rng) * std::pow(10.0, double(int(rng() % 40) - 20));
+    }
+}
+
+std::string random_string(std::mt19937_64& rng) {
+    static const char* pieces[] = {"a", "Z", "_", " ", "\"", "\\", "/", "\n", "\t", "\x01", "\x1f", "\x7f",
+                                   "caf\xc3\xa9", "\xe2\x82\xac", "\xf0\x9f\x98\x80", "\xff", "\xc3", "key"};
+    std::string s;
+    const int n = int(rng() % 6);
+    for (int i = 0; i < n; ++i) s += pieces[rng() % (sizeof pieces / sizeof *pieces)];
+    return s;
+}
+
+json random_value(std::mt19937_64& rng, int depth) {
+    const int kinds = depth < 4 ? 9 : 7;
+    switch (int(rng() % unsigned(kinds))) {
+        case 0: return nullptr;
+        case 1: return (rng() & 1) != 0;
+        case 2: return int64_t(rng()) >> (rng() % 64);
+        case 3: return uint64_t(rng()) >> (rng() % 64);
+        case 4:
+        case 5: return random_double(rng);
+        case 6: return random_string(rng);
+        case 7: {
+            json a = json::array();
+            const int n = int(rng() % 5);
+            for (int i = 0; i < n; ++i) a.push_back(random_value(rng, depth + 1));
+            return a;
+        }
+        default: {
+            json o = json::object();
+            const int n = int(rng() % 5);
+            for (int i = 0; i < n; ++i) o[random_string(rng)] = random_value(rng, depth + 1);
+            return o;
+        }
+    }
+}
+
+// Writes v through the writer, members in the order the value keeps them.
+void write(JsonWriter& w, const json& v) {
+    switch (v.type()) {
+        case json::value_t::null: w.null(); break;
+        case json::value_t::boolean: w.value(v.get<bool>()); break;
+        case json::value_t::number_integer: w.value(v.get<int64_t>()); break;
+        case json::value_t::number_unsigned: w.value(v.get<uint64_t>()); break;
+        case json::value_t::number_float: w.value(v.get<double>()); break;
+        case json::value_t::string: w.value(v.get_ref<const std::string&>()); break;
+        case json::value_t::array:
+            w.begin_array();
+            for (const json& e : v) write(w, e);
+            w.end_array();
+            break;
+        case json::value_t::object:
+            w.begin_object();
+            for (auto it = v.begin(); it != v.end(); ++it) {
+                w.key(it.key());
+                write(w, it.value());
+            }
+            w.end_object();
+            break;
+        default: FAIL() << "unexpected type";
+    }
+}
+
+std::string written(const json& v, int indent) {
+    std::string out;
+    JsonWriter w(out, indent);
+    write(w, v);
+    EXPECT_TRUE(w.complete());
+    return out;
+}
+
+}  // namespace
+
+TEST(JsonWriter, SameBytesAsDumpOnRandomDocuments) {
+    std::mt19937_64 rng(20261221);
+    for (int doc = 0; doc < 3000; ++doc) {
+        const json v = random_value(rng, 0);
+        for (int indent : {0, 1, 2, 4}) {
+            const std::string want = v.dump(indent, ' ', false, json::error_handler_t::replace);
+            ASSERT_EQ(written(v, indent), want) << "document " << doc << ", indent " << indent;
+        }
+    }
+}
+
+TEST(JsonWriter, NumbersAsDumpWritesThem) {
+    for (double d : {0.0, -0.0, 1.0, -2.0, 0.1, 0.0001, 0.00001, 1e15, 1e16, 123456.7891, 1e300, -1e-300,
+                     std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
+                     std::nan(""), std::numeric_limits<double>::infinity()}) {
+        std::string out;
+        JsonWriter(out, 1).value(d);
+        EXPECT_EQ(out, json(d).dump()) << d;
+    }
+    std::string out;
+    JsonWriter w(out, 1);
+    w.begin_array().value(std::numeric_limits<long long>::min()).value(std::numeric_limits<unsigned long long>::max());
+    w.value(-1).value(7u).value(true).value("x").null().end_array();
+    EXPECT_EQ(out, "[\n -9223372036854775808,\n 18446744073709551615,\n -1,\n 7,\n true,\n \"x\",\n null\n]");
+}
+
+TEST(JsonWriter, EmptyContainersStayOnOneLine) {
+    std::string out;
+    JsonWriter w(out, 2);
+    w.begin_object().key("a").begin_array().end_array().key("b").begin_object().end_object().end_object();
+    EXPECT_EQ(out, "{\n  \"a\": [],\n  \"b\": {}\n}");
+    EXPECT_TRUE(w.complete());
+}
+
+TEST(JsonWriter, RefusesMisuse) {
+    std::string out;
+    {
+        JsonWriter w(out, 1);
+        w.begin_object().key("b");
+        w.value(1);
+        EXPECT_THROW(w.key("a"), std::logic_error);  // not after "b"
+        EXPECT_THROW(w.key("b"), std::logic_error);  // twice
+        EXPECT_THROW(w.value(2), std::logic_error);  // a member without a name
+        EXPECT_THROW(w.end_array(), std::logic_error);
+        EXPECT_FALSE(w.complete());
+        w.key("c").value(3).end_object();
+        EXPECT_TRUE(w.complete());
+        EXPECT_THROW(w.value(4), std::logic_error);  // a second top value
+        EXPECT_THROW(w.end_object(), std::logic_error);
+    }
+    {
+        JsonWriter w(out, 1);
+        EXPECT_THROW(w.key("a"), std::logic_error);  // a name outside an object
+        w.begin_array();
+        EXPECT_THROW(w.key("a"), std::logic_error);
+        EXPECT_THROW(w.end_object(), std::logic_error);
+        w.begin_object().key("k");
+        EXPECT_THROW(w.end_object(), std::logic_error);  // a name without its value
+    }
+}
