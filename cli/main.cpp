@@ -31,6 +31,7 @@
 #include "satinflow/digitize.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/pipeline.hpp"
+#include "raster/image_size.hpp"
 #include "util/process_setup.hpp"
 
 namespace fs = std::filesystem;
@@ -158,7 +159,7 @@ int run_check(const std::string& path, const CheckOptions& opt, bool json, bool 
 }  // namespace
 
 int main(int argc, char** argv) {
-    prepare_process(argv);
+    prepare_process();
     CLI::App app{"satinflow: automatic satin-stitch embroidery digitizing"};
     app.set_version_flag("--version", std::string(SATINFLOW_VERSION));
     app.require_subcommand(1);
@@ -288,6 +289,16 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "satinflow: %s (see --help)\n", e.what());
         return int(ExitCode::bad_input);
     }
+
+    // A second start with huge pages pays for itself on large images and in
+    // the runs that last (process_setup.hpp).
+    const auto large = [](const std::string& path, double scale) {
+        const auto size = declared_image_size_of_file(path);
+        return size && double(size->width) * double(size->height) * scale * scale >= double(huge_page_pixels);
+    };
+    if (sv->parsed() || bt->parsed() || (sk->parsed() && large(input, sk_opt.scale)) ||
+        (dg->parsed() && large(input, dg_opt.pipeline.scale)))
+        restart_with_huge_pages(argv);
 
     try {
         if (sv->parsed()) return server::run_server(sv_opt);

@@ -11,6 +11,7 @@
 #include <httplib.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <sys/stat.h>
 #include <sys/socket.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -646,6 +648,33 @@ TEST(ServerImageSize, FromTheHeader) {
     EXPECT_FALSE(declared_image_size("P5 99999999999999999 1 255\n"));
     EXPECT_FALSE(declared_image_size("GIF89a"));
     EXPECT_FALSE(declared_image_size(std::string("\x89PNG\r\n\x1a\n", 8)));
+}
+
+// The command-line tool's look at an input before it decides on huge pages:
+// the header's size for a PNG or PNM file, nothing for anything else (and a
+// pipe is not read from, which would take its bytes from the decoder).
+TEST(ImageSize, OfAFile) {
+    using satinflow::declared_image_size_of_file;
+    const fs::path dir = satinflow::test::fresh_temp_dir("image_size_of_file");
+    const fs::path b = fs::path(SATINFLOW_SOURCE_DIR) / "samples" / "B.png";
+    const auto png = declared_image_size_of_file(b.string());
+    ASSERT_TRUE(png);
+    EXPECT_EQ(png->width, 500u);
+    EXPECT_EQ(png->height, 500u);
+    {
+        std::ofstream(dir / "big.pgm") << "P5\n# " << std::string(40000, 'x') << "\n4100 3000\n255\n";
+        std::ofstream(dir / "text.txt") << "not an image";
+    }
+    const auto pgm = declared_image_size_of_file((dir / "big.pgm").string());
+    ASSERT_TRUE(pgm);
+    EXPECT_EQ(pgm->width, 4100u);
+    EXPECT_EQ(pgm->height, 3000u);
+    EXPECT_FALSE(declared_image_size_of_file((dir / "text.txt").string()));
+    EXPECT_FALSE(declared_image_size_of_file((dir / "missing.png").string()));
+    EXPECT_FALSE(declared_image_size_of_file(dir.string()));
+    ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+    EXPECT_FALSE(declared_image_size_of_file((dir / "pipe").string()));  // returns at once, unopened
+    fs::remove_all(dir);
 }
 
 TEST(ServerOptionsParsing, NamesRangesAndTypes) {

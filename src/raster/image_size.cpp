@@ -2,6 +2,9 @@
 // then width and height as decimal numbers between whitespace and comments.
 #include "raster/image_size.hpp"
 
+#include <filesystem>
+#include <fstream>
+
 namespace satinflow {
 namespace {
 
@@ -51,6 +54,20 @@ std::optional<ImageSize> declared_image_size(std::string_view d) {
     if (d.starts_with("\x89PNG\r\n\x1a\n")) return png_size(d);
     if (d.size() >= 3 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6') return pnm_size(d);
     return std::nullopt;
+}
+
+std::optional<ImageSize> declared_image_size_of_file(const std::string& path) {
+    // Regular files only: a pipe's bytes read here would be gone for the
+    // decoder.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    // (A PNM header's comments may be long; 64 KiB holds any sensible one.)
+    std::string head(size_t(64) << 10, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(size_t(in.gcount()));
+    return declared_image_size(head);
 }
 
 }  // namespace satinflow

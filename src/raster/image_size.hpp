@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace satinflow {
@@ -17,5 +18,9 @@ struct ImageSize {
 // Nothing when the data is not a PNG or PNM header that can be read (the
 // decoder then says what is wrong with it).
 std::optional<ImageSize> declared_image_size(std::string_view data);
+
+// The size the PNG or PNM file at `path` declares, from its first bytes;
+// nothing when it cannot be read, is not a regular file, or not such a file.
+std::optional<ImageSize> declared_image_size_of_file(const std::string& path);
 
 }  // namespace satinflow

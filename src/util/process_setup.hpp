@@ -10,13 +10,34 @@
 //    glibc.malloc.hugetlb=1 is set, which it reads only at start-up: so the
 //    program starts itself once more with it, unless the user set
 //    GLIBC_TUNABLES or SATINFLOW_NO_HUGEPAGES. If that fails it goes on.
+//    The second start costs about what the first did (loading the shared
+//    libraries: some 20 ms here, the skeleton of a 512 x 512 image and more),
+//    so the command-line tool restarts only where huge pages win that back:
+//    for images of huge_page_pixels working pixels and more, and for the
+//    server and batch runs, which last.
 // Neither applies under AddressSanitizer, which has its own allocator.
 // Besides, SIGXFSZ is ignored, so that a file size limit makes a write fail
 // (and be reported) rather than kill the program.
 #pragma once
 
+#include <cstdint>
+
 namespace satinflow {
 
+// The signal and mallopt settings.
+void prepare_process();
+
+// Starts the program again (argv as given) with the huge-page tunable, unless
+// it is set already, SATINFLOW_NO_HUGEPAGES is set, or under
+// AddressSanitizer; returns only then, or when the start fails.
+void restart_with_huge_pages(char** argv);
+
+// Both: the restart first (the benchmark tools, which always want it).
 void prepare_process(char** argv);
+
+// From this many working pixels on (4 MiB: 2048 x 2048), a single run of the
+// command-line tool is faster with huge pages than without, its second start
+// included (measured: 2048^2 about even, 4096^2 0.45 s against 0.64 s).
+inline constexpr uint64_t huge_page_pixels = uint64_t(1) << 22;
 
 }  // namespace satinflow
