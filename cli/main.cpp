@@ -127,7 +127,7 @@ int run_skeleton(const std::string& input, const PipelineOptions& opt, const std
     SkeletonResult r = skeletonize_file(input, opt);
     const std::string stem = fs::path(input).stem().string();
     ensure_directory(out_dir);
-    write_file_atomic(fs::path(out_dir) / (stem + ".skeleton.json"), skeleton_data_file(r));
+    write_skeleton_data_file(fs::path(out_dir) / (stem + ".skeleton.json"), r);
     write_file_atomic(fs::path(out_dir) / (stem + ".skeleton.svg"), skeleton_to_svg(r));
     if (json) std::cout << skeleton_summary_json(r).dump(2) << "\n";
     else print_summary(r);

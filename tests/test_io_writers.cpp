@@ -362,6 +362,21 @@ void expect_dump_of_itself(const SkeletonResult& r, const std::string& what) {
                                << again.substr(first > 40 ? first - 40 : 0, 80) << "\"";
 }
 
+// Written to a file in parts: the same bytes (the result here is several
+// parts long), and a failure leaves no file.
+TEST(SkeletonJson, DataFileWrittenInPartsHasTheSameBytes) {
+    SkeletonResult r = make_result();
+    r.shapes.assign(3000, r.shapes[0]);
+    const std::string text = skeleton_data_file(r);
+    ASSERT_GT(text.size(), size_t(3) << 20);
+    const fs::path dir = test::fresh_temp_dir("data_file_in_parts");
+    write_skeleton_data_file(dir / "a.skeleton.json", r);
+    EXPECT_TRUE(read_text(dir / "a.skeleton.json") == text);
+    EXPECT_THROW(write_skeleton_data_file(dir / "missing" / "a.skeleton.json", r), OutputError);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+    fs::remove_all(dir);
+}
+
 TEST(SkeletonJson, DataFileIsTheDumpOfItsValues) {
     expect_dump_of_itself(make_result(), "fixture");
     SkeletonResult odd = make_result();
@@ -566,9 +581,9 @@ TEST(SkeletonSvg, LocaleIndependent) {
 
 // ---------------------------------------------------------------- files
 
-using AtomicFile = TempDir;
+using AtomicWrite = TempDir;
 
-TEST_F(AtomicFile, WritesContent) {
+TEST_F(AtomicWrite, WritesContent) {
     const fs::path p = dir_ / "out.json";
     std::string data = "{\"a\": 1}\n";
     data += std::string("\0binary\xff", 8);
@@ -578,7 +593,7 @@ TEST_F(AtomicFile, WritesContent) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
-TEST_F(AtomicFile, EmptyAndLarge) {
+TEST_F(AtomicWrite, EmptyAndLarge) {
     write_file_atomic(dir_ / "empty", "");
     EXPECT_TRUE(fs::exists(dir_ / "empty"));
     EXPECT_EQ(fs::file_size(dir_ / "empty"), 0u);
@@ -589,7 +604,40 @@ TEST_F(AtomicFile, EmptyAndLarge) {
     EXPECT_EQ(hidden_entries(), 0);
 }
 
-TEST_F(AtomicFile, ReplacesExisting) {
+TEST_F(AtomicWrite, InParts) {
+    const fs::path p = dir_ / "out.json";
+    write_file_atomic(p, "old\n");
+    {
+        AtomicFile f(p);
+        f.write("new ");
+        f.write("");
+        f.write(std::string(70000, 'x'));
+        EXPECT_EQ(read_text(p), "old\n");  // not replaced before the commit
+        EXPECT_EQ(hidden_entries(), 1);
+        f.commit();
+        EXPECT_THROW(f.write("late"), OutputError);
+        EXPECT_THROW(f.commit(), OutputError);
+    }
+    EXPECT_EQ(read_text(p), "new " + std::string(70000, 'x'));
+    EXPECT_EQ(hidden_entries(), 0);
+}
+
+TEST_F(AtomicWrite, UncommittedPartsLeaveNothing) {
+    const fs::path p = dir_ / "out.json", q = dir_ / "fresh.json";
+    write_file_atomic(p, "old\n");
+    try {
+        AtomicFile f(p), g(q);
+        f.write("half of it");
+        g.write("half of it");
+        throw std::runtime_error("stage failed");
+    } catch (const std::runtime_error&) {
+    }
+    EXPECT_EQ(read_text(p), "old\n");
+    EXPECT_FALSE(fs::exists(q));
+    EXPECT_EQ(hidden_entries(), 0);
+}
+
+TEST_F(AtomicWrite, ReplacesExisting) {
     const fs::path p = dir_ / "out.svg";
     write_file_atomic(p, "first version, rather long\n");
     write_file_atomic(p, "second\n");
@@ -597,7 +645,7 @@ TEST_F(AtomicFile, ReplacesExisting) {
     EXPECT_EQ(hidden_entries(), 0);
 }
 
-TEST_F(AtomicFile, RelativePath) {
+TEST_F(AtomicWrite, RelativePath) {
     const fs::path old = fs::current_path();
     fs::current_path(dir_);
     write_file_atomic("plain.txt", "relative\n");
@@ -606,7 +654,7 @@ TEST_F(AtomicFile, RelativePath) {
     EXPECT_EQ(hidden_entries(), 0);
 }
 
-TEST_F(AtomicFile, LongName) {
+TEST_F(AtomicWrite, LongName) {
     // A 250-byte name is valid; the temporary name must not exceed the limit.
     const fs::path p = dir_ / std::string(250, 'n');
     write_file_atomic(p, "long\n");
@@ -614,7 +662,7 @@ TEST_F(AtomicFile, LongName) {
     EXPECT_EQ(hidden_entries(), 0);
 }
 
-TEST_F(AtomicFile, MissingFolder) {
+TEST_F(AtomicWrite, MissingFolder) {
     const fs::path p = dir_ / "no" / "such" / "x.json";
     try {
         write_file_atomic(p, "data");
@@ -626,7 +674,7 @@ TEST_F(AtomicFile, MissingFolder) {
     EXPECT_FALSE(fs::exists(dir_ / "no"));
 }
 
-TEST_F(AtomicFile, PathUnderRegularFile) {
+TEST_F(AtomicWrite, PathUnderRegularFile) {
     const fs::path file = dir_ / "file";
     write_file_atomic(file, "old");
     EXPECT_THROW(write_file_atomic(file / "x", "new"), OutputError);
@@ -634,7 +682,7 @@ TEST_F(AtomicFile, PathUnderRegularFile) {
     EXPECT_EQ(hidden_entries(), 0);
 }
 
-TEST_F(AtomicFile, TargetIsDirectory) {
+TEST_F(AtomicWrite, TargetIsDirectory) {
     // The temporary file is written, the rename fails: it must be removed.
     fs::create_directories(dir_ / "target" / "inside");
     try {
@@ -651,7 +699,7 @@ TEST_F(AtomicFile, TargetIsDirectory) {
     EXPECT_THROW(write_file_atomic(dir_ / "..", "data"), OutputError);
 }
 
-TEST_F(AtomicFile, WriteFailureKeepsOldFile) {
+TEST_F(AtomicWrite, WriteFailureKeepsOldFile) {
     // A file size limit makes write() fail with EFBIG, even for root.
     const fs::path p = dir_ / "out.json";
     write_file_atomic(p, "old content");
@@ -677,7 +725,7 @@ TEST_F(AtomicFile, WriteFailureKeepsOldFile) {
     EXPECT_EQ(hidden_entries(), 0);
 }
 
-TEST_F(AtomicFile, UnwritableFolder) {
+TEST_F(AtomicWrite, UnwritableFolder) {
     if (::geteuid() == 0) GTEST_SKIP() << "root ignores folder permissions";
     const fs::path sub = dir_ / "ro";
     fs::create_directories(sub);
@@ -688,7 +736,7 @@ TEST_F(AtomicFile, UnwritableFolder) {
     EXPECT_EQ(read_text(sub / "x"), "old");
 }
 
-TEST_F(AtomicFile, StaleTemporaryFilesOfDeadProcessesAreRemoved) {
+TEST_F(AtomicWrite, StaleTemporaryFilesOfDeadProcessesAreRemoved) {
     // A process that has ended: its pid names no process any more.
     const pid_t dead = ::fork();
     if (dead == 0) ::_exit(0);

@@ -123,6 +123,30 @@ TEST(JsonWriter, SameBytesAsDumpOnRandomDocuments) {
     }
 }
 
+// Handed out in parts, the text is the same when put together again.
+TEST(JsonWriter, PartsMakeUpTheSameText) {
+    std::mt19937_64 rng(7);
+    for (int doc = 0; doc < 300; ++doc) {
+        const json v = random_value(rng, 0);
+        for (size_t chunk : {size_t(1), size_t(7), size_t(100)}) {
+            std::string out, joined;
+            size_t parts = 0;
+            JsonWriter w(out, 1, [&](std::string_view part) {
+                EXPECT_GE(part.size(), chunk);
+                joined.append(part);
+                ++parts;
+            }, chunk);
+            write(w, v);
+            EXPECT_LT(out.size(), chunk + 64);  // what is left is less than a part and a value
+            joined += out;
+            ASSERT_EQ(joined, v.dump(1, ' ', false, json::error_handler_t::replace)) << doc << ", chunk " << chunk;
+            if (chunk == 1 && joined.size() > 1) {
+                EXPECT_GT(parts, 0u);
+            }
+        }
+    }
+}
+
 TEST(JsonWriter, NumbersAsDumpWritesThem) {
     for (double d : {0.0, -0.0, 1.0, -2.0, 0.1, 0.0001, 0.00001, 1e15, 1e16, 123456.7891, 1e300, -1e-300,
                      std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),

@@ -45,43 +45,64 @@ int write_all(int fd, std::string_view data) {
 
 }  // namespace
 
-void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
+AtomicFile::AtomicFile(const std::filesystem::path& path) : path_(path) {
     const std::filesystem::path name = path.filename();
     if (name.empty() || name == "." || name == "..") fail(path, std::strerror(EISDIR));
 
     // The temporary name keeps at most 200 bytes of the target's name, so that
     // it stays within the usual 255-byte limit of a file name.
     const std::string stem = name.string().substr(0, 200);
-    std::filesystem::path temp;
-    int fd = -1;
     // O_EXCL never reuses an existing file; a stale one left by an earlier
     // process with the same pid is skipped by trying the next counter value.
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        temp = path.parent_path() / ("." + stem + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(temp_counter.fetch_add(1)));
-        fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST) break;
+    for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+        temp_ = path.parent_path() / ("." + stem + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                      std::to_string(temp_counter.fetch_add(1)));
+        fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd_ < 0 && errno != EEXIST) break;
     }
-    if (fd < 0) fail(path, std::strerror(errno));
+    if (fd_ < 0) fail(path, std::strerror(errno));
+}
 
-    // From here on, the temporary file exists and must go on any failure.
-    auto discard = [&](int err) {
-        ::unlink(temp.c_str());
-        fail(path, std::strerror(err));
-    };
+// From the constructor on, the temporary file exists and must go on any
+// failure.
+void AtomicFile::discard(int err) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    ::unlink(temp_.c_str());
+    temp_.clear();
+    fail(path_, std::strerror(err));
+}
 
-    if (int err = write_all(fd, data)) {
-        ::close(fd);
-        discard(err);
-    }
+AtomicFile::~AtomicFile() {
+    if (temp_.empty()) return;
+    if (fd_ >= 0) ::close(fd_);
+    ::unlink(temp_.c_str());
+}
+
+void AtomicFile::write(std::string_view data) {
+    if (temp_.empty()) fail(path_, "written after it was committed or failed");
+    if (int err = write_all(fd_, data)) discard(err);
+}
+
+void AtomicFile::commit() {
+    if (temp_.empty()) fail(path_, "committed after it was committed or failed");
+    const int fd = fd_;
+    fd_ = -1;
     if (::close(fd) != 0) discard(errno);
-
     std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
+    std::filesystem::rename(temp_, path_, ec);
     if (ec) {
-        ::unlink(temp.c_str());
-        fail(path, ec.message());
+        ::unlink(temp_.c_str());
+        temp_.clear();
+        fail(path_, ec.message());
     }
+    temp_.clear();
+}
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
+    AtomicFile f(path);
+    f.write(data);
+    f.commit();
 }
 
 namespace {

@@ -16,6 +16,28 @@ namespace satinflow {
 // the new file gets the default permissions (0666 minus the umask).
 void write_file_atomic(const std::filesystem::path& path, std::string_view data);
 
+// The same for a file written in parts: the temporary file is made by the
+// constructor, filled by write() and renamed over the target by commit().
+// Destroyed without a commit (an exception on the way), it removes its
+// temporary file and leaves the target as it was. Every failure throws
+// OutputError as above, and the temporary file is then gone.
+class AtomicFile {
+public:
+    explicit AtomicFile(const std::filesystem::path& path);
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    void write(std::string_view data);
+    void commit();
+
+private:
+    [[noreturn]] void discard(int err);
+
+    std::filesystem::path path_, temp_;
+    int fd_ = -1;
+};
+
 // Removes the temporary files of write_file_atomic left in `dir` by
 // processes that no longer run (killed between writing and renaming);
 // those of running processes stay. Returns how many were removed; a folder

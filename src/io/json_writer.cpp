@@ -10,6 +10,9 @@ namespace satinflow {
 
 JsonWriter::JsonWriter(std::string& out, int indent) : out_(out), indent_(indent < 0 ? 0 : indent) {}
 
+JsonWriter::JsonWriter(std::string& out, int indent, std::function<void(std::string_view)> sink, size_t chunk)
+    : out_(out), indent_(indent < 0 ? 0 : indent), sink_(std::move(sink)), chunk_(chunk) {}
+
 // A member's value follows its name; an array's element, and the first value
 // of all, start a line of their own (after a comma from the second on).
 void JsonWriter::before_value() {
@@ -61,7 +64,7 @@ JsonWriter& JsonWriter::begin_object() {
 }
 JsonWriter& JsonWriter::end_object() {
     close(true, '}');
-    return *this;
+    return done();
 }
 JsonWriter& JsonWriter::begin_array() {
     open(false, '[');
@@ -69,7 +72,7 @@ JsonWriter& JsonWriter::begin_array() {
 }
 JsonWriter& JsonWriter::end_array() {
     close(false, ']');
-    return *this;
+    return done();
 }
 
 JsonWriter& JsonWriter::key(std::string_view name) {
@@ -90,14 +93,15 @@ JsonWriter& JsonWriter::value(double v) {
     before_value();
     if (!std::isfinite(v)) {
         raw("null");
-        return *this;
+        return done();
     }
     // dump()'s own conversion: the shortest digits that read back as v
-    // (Grisu2), "x.0" for integral values, exponents outside 1e-5 .. 1e15.
+    // (Grisu2), "x.0" for integral values, an exponent below 1e-4 and from
+    // 1e15 on.
     char buf[64];
     char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
     out_.append(buf, size_t(end - buf));
-    return *this;
+    return done();
 }
 
 JsonWriter& JsonWriter::value(long long v) {
@@ -105,7 +109,7 @@ JsonWriter& JsonWriter::value(long long v) {
     char buf[24];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     out_.append(buf, size_t(r.ptr - buf));
-    return *this;
+    return done();
 }
 
 JsonWriter& JsonWriter::value(unsigned long long v) {
@@ -113,25 +117,25 @@ JsonWriter& JsonWriter::value(unsigned long long v) {
     char buf[24];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     out_.append(buf, size_t(r.ptr - buf));
-    return *this;
+    return done();
 }
 
 JsonWriter& JsonWriter::value(bool v) {
     before_value();
     raw(v ? "true" : "false");
-    return *this;
+    return done();
 }
 
 JsonWriter& JsonWriter::null() {
     before_value();
     raw("null");
-    return *this;
+    return done();
 }
 
 JsonWriter& JsonWriter::value(std::string_view s) {
     before_value();
     string(s);
-    return *this;
+    return done();
 }
 
 void JsonWriter::string(std::string_view s) {

@@ -8,6 +8,7 @@
 // (std::logic_error).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,10 @@ class JsonWriter {
 public:
     // Appends to `out`; `indent` spaces a level (as dump(indent), indent >= 0).
     JsonWriter(std::string& out, int indent);
+    // The same, handing `out` to `sink` and emptying it whenever it holds
+    // `chunk` bytes or more after a value (so that a large document needs no
+    // buffer of its size); what is left at the end stays in `out`.
+    JsonWriter(std::string& out, int indent, std::function<void(std::string_view)> sink, size_t chunk);
 
     JsonWriter& begin_object();
     JsonWriter& end_object();
@@ -55,6 +60,13 @@ private:
     void close(bool object, char bracket);
     void string(std::string_view s);  // quoted and escaped
     void raw(std::string_view s) { out_.append(s); }
+    JsonWriter& done() {
+        if (sink_ && out_.size() >= chunk_) {
+            sink_(out_);
+            out_.clear();
+        }
+        return *this;
+    }
 
     std::string& out_;
     int indent_;
@@ -62,6 +74,8 @@ private:
     size_t depth_ = 0;
     bool key_pending_ = false;
     bool top_written_ = false;
+    std::function<void(std::string_view)> sink_;
+    size_t chunk_ = 0;
 };
 
 }  // namespace satinflow

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/atomic_file.hpp"
 #include "io/json_writer.hpp"
 
 namespace satinflow {
@@ -36,7 +37,7 @@ namespace {
 // would give.
 class DataFile {
 public:
-    explicit DataFile(std::string& out) : w_(out, 1) {}
+    explicit DataFile(JsonWriter& w) : w_(w) {}
 
     void result(const SkeletonResult& r) {
         w_.begin_object();
@@ -230,20 +231,31 @@ private:
         w_.end_object();
     }
 
-    JsonWriter w_;
+    JsonWriter& w_;
 };
 
 }  // namespace
 
 std::string skeleton_data_file(const SkeletonResult& result) {
     std::string out;
-    // (About what the synthetic test shapes take a pixel of area.)
-    size_t area = 0;
-    for (const ShapeSkeleton& s : result.shapes) area += s.area;
-    out.reserve(4096 + 40 * area);
-    DataFile(out).result(result);
+    JsonWriter w(out, 1);
+    DataFile(w).result(result);
     out.push_back('\n');
     return out;
+}
+
+void write_skeleton_data_file(const std::filesystem::path& path, const SkeletonResult& result) {
+    AtomicFile file(path);
+    // (In parts of about a megabyte: the text of a large image's skeleton
+    // runs to tens of megabytes, each of its pages otherwise faulted in.)
+    constexpr size_t chunk = size_t(1) << 20;
+    std::string out;
+    out.reserve(chunk + 4096);
+    JsonWriter w(out, 1, [&](std::string_view part) { file.write(part); }, chunk);
+    DataFile(w).result(result);
+    out.push_back('\n');
+    file.write(out);
+    file.commit();
 }
 
 namespace {

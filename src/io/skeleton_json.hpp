@@ -4,6 +4,7 @@
 // data file, docs/skeleton.schema.json.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +20,9 @@ inline constexpr int skeleton_json_version = 1;
 // newline). Doubles are rounded to 4 decimals; the same result always gives
 // the same bytes.
 std::string skeleton_data_file(const SkeletonResult& result);
+// The same bytes written to `path` as they are produced, replacing it
+// atomically (write_file_atomic's rules and OutputError).
+void write_skeleton_data_file(const std::filesystem::path& path, const SkeletonResult& result);
 
 // The short summary: per-shape counts and the timings of the run.
 nlohmann::json skeleton_summary_json(const SkeletonResult& result);
