@@ -92,7 +92,11 @@ add_library(satinflow STATIC ${SATINFLOW_SOURCES})
 target_include_directories(satinflow
   PUBLIC ${CMAKE_SOURCE_DIR}/include
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT PkgConfig::RSVG)
+target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT ${CMAKE_DL_LIBS})
+# librsvg is loaded on first use (src/input/rsvg_library.cpp): its headers
+# here, its library not linked.
+target_include_directories(satinflow SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS})
+target_compile_options(satinflow PRIVATE ${RSVG_CFLAGS_OTHER})
 target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
 if(SATINFLOW_KERNEL_MARCH)
   set_source_files_properties(

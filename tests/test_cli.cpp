@@ -101,6 +101,24 @@ TEST(Cli, SkeletonOfSampleWritesOutputsAndJsonSummary) {
     fs::remove_all(dir);
 }
 
+// librsvg is loaded only to read an SVG (src/input/rsvg_library.hpp): the
+// dynamic loader's own account of the files it opens (LD_DEBUG=files) names
+// it for an SVG input and not for a PNG one.
+TEST(Cli, SvgLibraryIsLoadedOnlyToReadAnSvg) {
+    fs::path dir = temp_dir("rsvg_on_demand");
+    const fs::path root(SATINFLOW_SOURCE_DIR);
+    const std::string cli = "LD_DEBUG=files " + satinflow::test::shell_quote(SATINFLOW_CLI) + " ";
+    const auto png = satinflow::test::run_shell(cli + "skeleton " + satinflow::test::shell_quote(root / "samples" / "B.png") +
+                                     " -o " + satinflow::test::shell_quote(dir / "png"), dir);
+    ASSERT_EQ(png.code, 0) << png.err;
+    ASSERT_NE(png.err.find("file=libcairo"), std::string::npos) << "no loader output to look at";
+    EXPECT_EQ(png.err.find("file=librsvg"), std::string::npos);
+    const auto svg = satinflow::test::run_shell(cli + "digitize " + satinflow::test::shell_quote(root / "samples" / "badge.svg") +
+                                     " --format dst -o " + satinflow::test::shell_quote(dir / "svg"), dir);
+    ASSERT_EQ(svg.code, 0) << svg.err;
+    EXPECT_NE(svg.err.find("file=librsvg"), std::string::npos);
+}
+
 TEST(Cli, WorkingResolution) {
     // Upsampled twice: the working image is twice the size, the topology the same.
     fs::path dir = temp_dir("scale");

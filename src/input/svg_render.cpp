@@ -10,7 +10,6 @@
 // user-space origin. Every rendering is clipped to the page, as librsvg
 // clips some elements itself (those with opacity, for one) and not others.
 #include <cairo.h>
-#include <librsvg/rsvg.h>
 
 #include <algorithm>
 #include <cctype>
@@ -24,6 +23,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "input/rsvg_library.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/svg.hpp"
 
@@ -49,10 +49,10 @@ constexpr double kMaxSide = 32767;  // of a Cairo image surface
 constexpr double kMeasurePagePixels = 16e6;
 
 struct GObjectUnref {
-    void operator()(void* object) const { g_object_unref(object); }
+    void operator()(void* object) const { rsvg_library().object_unref(object); }
 };
 struct GErrorFree {
-    void operator()(GError* error) const { g_error_free(error); }
+    void operator()(GError* error) const { rsvg_library().error_free(error); }
 };
 struct SurfaceDestroy {
     void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
@@ -150,7 +150,7 @@ void lay_out_page(Document& doc) {
     gboolean has_viewbox = FALSE;
     RsvgLength width{}, height{};
     RsvgRectangle viewbox{};
-    rsvg_handle_get_intrinsic_dimensions(doc.handle.get(), nullptr, &width, nullptr, &height, &has_viewbox, &viewbox);
+    rsvg_library().handle_get_intrinsic_dimensions(doc.handle.get(), nullptr, &width, nullptr, &height, &has_viewbox, &viewbox);
     // A missing width or height is 100% (SVG 2's auto).
     for (const RsvgLength* length : {&width, &height})
         if (length->unit == RSVG_UNIT_PERCENT && length->length != 1.0)
@@ -161,7 +161,7 @@ void lay_out_page(Document& doc) {
     const bool aspect = has_viewbox && viewbox.width > 0 && viewbox.height > 0;
     double w = 0, h = 0;
     if (given_width && given_height) {
-        rsvg_handle_get_intrinsic_size_in_pixels(doc.handle.get(), &w, &h);
+        rsvg_library().handle_get_intrinsic_size_in_pixels(doc.handle.get(), &w, &h);
         doc.info.physical = is_physical(width.unit) && is_physical(height.unit);
     } else if (given_width && aspect) {
         w = css_px(width);
@@ -188,18 +188,19 @@ void lay_out_page(Document& doc) {
 Document load(const std::string& bytes, const SvgOptions& options) {
     check_byte_count(bytes.size(), options);
     if (bytes.empty()) throw InputError("SVG: the document is empty");
+    const RsvgLibrary& rsvg = rsvg_library();
     Document doc;
     std::unique_ptr<GInputStream, GObjectUnref> stream(
-        g_memory_input_stream_new_from_data(bytes.data(), gssize(bytes.size()), nullptr));
+        rsvg.memory_input_stream_new_from_data(bytes.data(), gssize(bytes.size()), nullptr));
     GError* error = nullptr;
     // No base file: librsvg then resolves no reference but data: URLs.
     doc.handle.reset(
-        rsvg_handle_new_from_stream_sync(stream.get(), nullptr, RSVG_HANDLE_FLAGS_NONE, nullptr, &error));
+        rsvg.handle_new_from_stream_sync(stream.get(), nullptr, RSVG_HANDLE_FLAGS_NONE, nullptr, &error));
     if (!doc.handle) fail("cannot parse", error);
-    rsvg_handle_set_dpi(doc.handle.get(), 96.0);
+    rsvg.handle_set_dpi(doc.handle.get(), 96.0);
     lay_out_page(doc);
     RsvgRectangle ink{};
-    if (!rsvg_handle_get_geometry_for_layer(doc.handle.get(), nullptr, &doc.viewport, &ink, nullptr, &error))
+    if (!rsvg.handle_get_geometry_for_layer(doc.handle.get(), nullptr, &doc.viewport, &ink, nullptr, &error))
         fail("cannot lay out", error);
     const Box geometry{ink.x * kMmPerCssPx, ink.y * kMmPerCssPx, (ink.x + ink.width) * kMmPerCssPx,
                        (ink.y + ink.height) * kMmPerCssPx};
@@ -224,7 +225,8 @@ Surface render(const Document& doc, double x0, double y0, double scale, int widt
     cairo_clip(cr);
     cairo_scale(cr, kMmPerCssPx, kMmPerCssPx);  // librsvg draws in CSS pixels
     GError* error = nullptr;
-    if (!rsvg_handle_render_document(doc.handle.get(), cr, &doc.viewport, &error)) fail("cannot render", error);
+    if (!rsvg_library().handle_render_document(doc.handle.get(), cr, &doc.viewport, &error))
+        fail("cannot render", error);
     cairo_surface_flush(surface.get());
     return surface;
 }
