@@ -312,6 +312,7 @@ int main(int argc, char** argv) {
                                                           : UnderlayChoice::automatic;
             st_opt.wide = wide == "fill" ? WideRegion::tatami_fill : WideRegion::split_satin;
             dg_opt.thread = parse_thread(thread_colour);
+            outs.preview.threads = dg_opt.pipeline.threads;
             outs.formats.clear();
             std::stringstream ss(formats);
             for (std::string f; std::getline(ss, f, ',');) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -284,4 +285,40 @@ TEST(Preview, PaleThreadsOnDarkFabric) {
     EXPECT_LT(fabric.r, 80);
     EXPECT_EQ(q.at_mm(15, 10, 10), fabric);
     EXPECT_EQ(q.at_mm(15, 14.9, 10), (Rgba{255, 255, 255, 255}));  // the white thread shows
+}
+
+// The picture is drawn in bands of rows, one a thread: every thread count
+// must give the same bytes. Random stitches cross the bands' edges at every
+// angle, some just miss a band with their round caps, some start off the
+// picture; jumps and needle points are drawn too.
+TEST(Preview, SameBytesOnAnyNumberOfThreads) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> x(-3, 43), y(-3, 33), step(-4, 4);
+    for (int trial = 0; trial < 4; ++trial) {
+        StitchPlan plan;
+        plan.width_mm = 40;
+        plan.height_mm = 30;
+        plan.threads = {red, blue};
+        Vec2 at{x(rng), y(rng)};
+        plan.stitches.push_back({at, StitchCommand::jump, StitchRole::jump});
+        for (int i = 0; i < 1500; ++i) {
+            if (i % 300 == 299) {
+                plan.stitches.push_back({at, StitchCommand::color_change, StitchRole::satin});
+                at = {x(rng), y(rng)};
+                plan.stitches.push_back({at, StitchCommand::jump, StitchRole::jump});
+            }
+            at = i % 3 ? Vec2{at.x + step(rng), at.y + step(rng)} : Vec2{x(rng), at.y + step(rng) / 8};
+            plan.stitches.push_back({at, StitchCommand::stitch, StitchRole::satin});
+        }
+        PreviewOptions o;
+        o.px_per_mm = trial % 2 ? 7.3 : 10;
+        o.show_jumps = trial >= 2;
+        o.show_needle_points = trial >= 2;
+        o.threads = 1;
+        const std::string one = preview_png(plan, o);
+        for (int threads : {2, 3, 8}) {
+            o.threads = threads;
+            EXPECT_TRUE(preview_png(plan, o) == one) << "trial " << trial << ", " << threads << " threads";
+        }
+    }
 }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "color/lab.hpp"
@@ -16,6 +17,7 @@
 #include "preview/clip_segment.hpp"
 #include "preview/stitch_segments.hpp"
 #include "satinflow/error.hpp"
+#include "util/parallel.hpp"
 
 namespace satinflow {
 
@@ -111,19 +113,15 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
     std::unique_ptr<cairo_surface_t, SurfaceFree> surface(
         cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(w), int(h)));
     check(cairo_surface_status(surface.get()));
-    std::unique_ptr<cairo_t, ContextFree> context(cairo_create(surface.get()));
-    cairo_t* cr = context.get();
-    check(cairo_status(cr));
-
-    const Rgb fabric = fabric_colour(plan);
-    cairo_set_source_rgb(cr, fabric.r, fabric.g, fabric.b);
-    cairo_paint(cr);
-
-    // Millimetres to Cairo's pixel space, whose pixel centres are at + 0.5.
-    cairo_translate(cr, 0.5, 0.5);
-    cairo_scale(cr, ppm, ppm);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    {
+        std::unique_ptr<cairo_t, ContextFree> context(cairo_create(surface.get()));
+        check(cairo_status(context.get()));
+        const Rgb fabric = fabric_colour(plan);
+        cairo_set_source_rgb(context.get(), fabric.r, fabric.g, fabric.b);
+        cairo_paint(context.get());
+        check(cairo_status(context.get()));
+    }
+    cairo_surface_flush(surface.get());
 
     // Everything is cut to the picture plus a margin wider than a round cap,
     // so Cairo only sees coordinates near the picture (its fixed point is
@@ -133,47 +131,85 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
     view.add({-0.5 / ppm - margin, -0.5 / ppm - margin});
     view.add({(w - 0.5) / ppm + margin, (h - 0.5) / ppm + margin});
 
-    // Each segment gets all three passes before the next, so later stitches
-    // lie over earlier ones as on the fabric.
-    for_each_stitch_segment(plan, [&](StitchSegment s) {
-        if (!clip_segment(s.a, s.b, view)) return;
-        const Rgb c = thread_colour(plan, s.thread);
-        stroke_segment(cr, s, darker(c), tw);
-        stroke_segment(cr, s, c, tw * body_width);
-        stroke_segment(cr, s, lighter(c), tw * sheen_width);
-    });
+    // The picture is drawn in bands of rows, each by a context of its own
+    // on the same pixels and clipped to its rows (so bands can be drawn at
+    // once, on threads): every band sees the same shapes at the same
+    // coordinates in the same order and keeps the pixels in its rows, which
+    // are then what one context would have made of them. A segment whose
+    // strokes cannot reach a band's rows is left out there.
+    const int rows = int(h), columns = int(w);
+    const int bands = std::clamp(options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()), 1,
+                                 std::max(1, rows / 64));
+    unsigned char* pixels = cairo_image_surface_get_data(surface.get());
+    const int stride = cairo_image_surface_get_stride(surface.get());
+    const double reach_px = std::max(tw, needle_radius_mm) * ppm + 2.0;  // of a stroke from its line, in pixels
+    parallel_for(size_t(bands), bands, [&](size_t band) {
+        const int y0 = int(int64_t(rows) * int64_t(band) / bands), y1 = int(int64_t(rows) * int64_t(band + 1) / bands);
+        std::unique_ptr<cairo_surface_t, SurfaceFree> part(
+            cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, columns, rows, stride));
+        check(cairo_surface_status(part.get()));
+        std::unique_ptr<cairo_t, ContextFree> context(cairo_create(part.get()));
+        cairo_t* cr = context.get();
+        check(cairo_status(cr));
+        cairo_rectangle(cr, 0, y0, columns, y1 - y0);
+        cairo_clip(cr);
+        // Whether a line between rows ya and yb (mm) can touch the band.
+        auto reaches = [&](double ya, double yb) {
+            const double lo = std::min(ya, yb) * ppm + 0.5 - reach_px, hi = std::max(ya, yb) * ppm + 0.5 + reach_px;
+            return hi >= y0 && lo <= y1;
+        };
 
-    // Overlays in pixel units, so they stay thin and legible at any scale.
-    const double px = 1.0 / ppm;
-    if (options.show_jumps) {
-        const double dash[] = {4 * px, 3 * px};
-        cairo_set_dash(cr, dash, 2, 0);
-        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-        cairo_set_line_width(cr, px);
-        cairo_set_source_rgb(cr, jump_colour.r, jump_colour.g, jump_colour.b);
-        // From the previous entry's point (trims and colour changes stand at
-        // the needle's position); a plan's leading jump has nowhere to start.
-        for (size_t i = 1; i < plan.stitches.size(); ++i) {
-            Vec2 a = plan.stitches[i - 1].at, b = plan.stitches[i].at;
-            if (plan.stitches[i].command != StitchCommand::jump || !clip_segment(a, b, view)) continue;
-            cairo_move_to(cr, a.x, a.y);
-            cairo_line_to(cr, b.x, b.y);
-            cairo_stroke(cr);
+        // Millimetres to Cairo's pixel space, whose pixel centres are at + 0.5.
+        cairo_translate(cr, 0.5, 0.5);
+        cairo_scale(cr, ppm, ppm);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+
+        // Each segment gets all three passes before the next, so later stitches
+        // lie over earlier ones as on the fabric.
+        for_each_stitch_segment(plan, [&](StitchSegment s) {
+            if (!clip_segment(s.a, s.b, view) || !reaches(s.a.y, s.b.y)) return;
+            const Rgb c = thread_colour(plan, s.thread);
+            stroke_segment(cr, s, darker(c), tw);
+            stroke_segment(cr, s, c, tw * body_width);
+            stroke_segment(cr, s, lighter(c), tw * sheen_width);
+        });
+
+        // Overlays in pixel units, so they stay thin and legible at any scale.
+        const double px = 1.0 / ppm;
+        if (options.show_jumps) {
+            const double dash[] = {4 * px, 3 * px};
+            cairo_set_dash(cr, dash, 2, 0);
+            cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+            cairo_set_line_width(cr, px);
+            cairo_set_source_rgb(cr, jump_colour.r, jump_colour.g, jump_colour.b);
+            // From the previous entry's point (trims and colour changes stand at
+            // the needle's position); a plan's leading jump has nowhere to start.
+            for (size_t i = 1; i < plan.stitches.size(); ++i) {
+                Vec2 a = plan.stitches[i - 1].at, b = plan.stitches[i].at;
+                if (plan.stitches[i].command != StitchCommand::jump || !clip_segment(a, b, view) || !reaches(a.y, b.y))
+                    continue;
+                cairo_move_to(cr, a.x, a.y);
+                cairo_line_to(cr, b.x, b.y);
+                cairo_stroke(cr);
+            }
+            cairo_set_dash(cr, nullptr, 0, 0);
         }
-        cairo_set_dash(cr, nullptr, 0, 0);
-    }
-    if (options.show_needle_points) {
-        const double r = std::max(px, needle_radius_mm);
-        cairo_set_source_rgb(cr, needle_colour.r, needle_colour.g, needle_colour.b);
-        for (const Stitch& s : plan.stitches) {
-            if (s.command != StitchCommand::stitch || view.distance2(s.at) > 0) continue;
-            cairo_new_sub_path(cr);
-            cairo_arc(cr, s.at.x, s.at.y, r, 0, 2 * std::numbers::pi);
-            cairo_fill(cr);
+        if (options.show_needle_points) {
+            const double r = std::max(px, needle_radius_mm);
+            cairo_set_source_rgb(cr, needle_colour.r, needle_colour.g, needle_colour.b);
+            for (const Stitch& s : plan.stitches) {
+                if (s.command != StitchCommand::stitch || view.distance2(s.at) > 0 || !reaches(s.at.y, s.at.y))
+                    continue;
+                cairo_new_sub_path(cr);
+                cairo_arc(cr, s.at.x, s.at.y, r, 0, 2 * std::numbers::pi);
+                cairo_fill(cr);
+            }
         }
-    }
-    check(cairo_status(cr));
-    cairo_surface_flush(surface.get());
+        check(cairo_status(cr));
+        cairo_surface_flush(part.get());
+    });
+    cairo_surface_mark_dirty(surface.get());  // drawn through the bands' surfaces
 
     std::string png;
     check(cairo_surface_write_to_png_stream(surface.get(), append_png, &png));

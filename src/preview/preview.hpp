@@ -19,6 +19,8 @@ struct PreviewOptions {
     double thread_width_mm = 0.4;
     bool show_jumps = false;          // jumps as thin dashed lines
     bool show_needle_points = false;  // a small dot at every needle point
+    // Threads drawing it (0: all cores); the picture is the same for any.
+    int threads = 0;
 };
 
 // Largest picture preview_png draws, in pixels.
