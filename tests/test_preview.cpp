@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "preview/preview.hpp"
+#include "preview/surface_png.hpp"
 #include "satinflow/error.hpp"
 
 namespace fs = std::filesystem;
@@ -320,5 +321,45 @@ TEST(Preview, SameBytesOnAnyNumberOfThreads) {
             o.threads = threads;
             EXPECT_TRUE(preview_png(plan, o) == one) << "trial " << trial << ", " << threads << " threads";
         }
+    }
+}
+
+// The PNG writer against Cairo's own: both encodings of random surfaces,
+// opaque and not (premultiplied colours, any alpha), decode to the same
+// pixels. An opaque picture is written as RGB.
+TEST(Preview, PngHoldsTheSurfacesPixelsAsCairoWritesThem) {
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 6; ++trial) {
+        const bool opaque = trial % 2 == 0;
+        const int w = 1 + int(rng() % 90), h = 1 + int(rng() % 60);
+        cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+        ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+        cairo_surface_flush(s);
+        unsigned char* data = cairo_image_surface_get_data(s);
+        const int stride = cairo_image_surface_get_stride(s);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const uint32_t a = opaque ? 255 : rng() % 256;
+                auto c = [&] { return a == 0 ? 0u : uint32_t(rng() % (a + 1)); };
+                const uint32_t r = c(), g = c(), b = c();
+                reinterpret_cast<uint32_t*>(data + ptrdiff_t(y) * stride)[x] = a << 24 | r << 16 | g << 8 | b;
+            }
+        cairo_surface_mark_dirty(s);
+        std::string theirs;
+        ASSERT_EQ(cairo_surface_write_to_png_stream(
+                      s,
+                      [](void* closure, const unsigned char* bytes, unsigned int n) {
+                          static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(bytes), n);
+                          return CAIRO_STATUS_SUCCESS;
+                      },
+                      &theirs),
+                  CAIRO_STATUS_SUCCESS);
+        const std::string ours = surface_png(s);
+        cairo_surface_destroy(s);
+        EXPECT_EQ(uint8_t(ours.at(25)), opaque ? 2 : 6) << "colour type";
+        const Picture a = decode(ours), b = decode(theirs);
+        EXPECT_EQ(a.width, w);
+        EXPECT_EQ(a.height, h);
+        EXPECT_TRUE(a.rgba == b.rgba) << "trial " << trial;
     }
 }

@@ -1,5 +1,5 @@
 // Draws a stitch plan with Cairo into an ARGB32 image surface and encodes it
-// as PNG in memory.
+// as PNG in memory (surface_png.hpp).
 #include "preview/preview.hpp"
 
 #include <cairo.h>
@@ -16,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "preview/clip_segment.hpp"
 #include "preview/stitch_segments.hpp"
+#include "preview/surface_png.hpp"
 #include "satinflow/error.hpp"
 #include "util/parallel.hpp"
 
@@ -86,10 +87,6 @@ void stroke_segment(cairo_t* cr, const StitchSegment& s, Rgb c, double width) {
     cairo_stroke(cr);
 }
 
-cairo_status_t append_png(void* closure, const unsigned char* data, unsigned int length) {
-    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-    return CAIRO_STATUS_SUCCESS;
-}
 
 }  // namespace
 
@@ -211,9 +208,7 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
     });
     cairo_surface_mark_dirty(surface.get());  // drawn through the bands' surfaces
 
-    std::string png;
-    check(cairo_surface_write_to_png_stream(surface.get(), append_png, &png));
-    return png;
+    return surface_png(surface.get());
 }
 
 void write_preview(const std::string& path, const StitchPlan& plan, const PreviewOptions& options) {

@@ -26,7 +26,7 @@ struct PreviewOptions {
 // Largest picture preview_png draws, in pixels.
 inline constexpr double max_preview_pixels = 1e8;
 
-// PNG bytes (RGBA, on white fabric, or dark grey when a thread has CIE L*
+// PNG bytes (8-bit RGB: the picture is opaque; on white fabric, or dark grey when a thread has CIE L*
 // over 90 and would not show on white). Colour block k (after k colour
 // changes) sews with threads[k]; blocks past the last thread use the last
 // one, and a plan without threads sews in dark grey. A frame of zero size
