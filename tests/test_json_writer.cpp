@@ -106,6 +106,8 @@ std::string written(const json& v, int indent) {
     std::string out;
     JsonWriter w(out, indent);
     write(w, v);
+    EXPECT_FALSE(w.complete());  // (not until it is flushed)
+    w.flush();
     EXPECT_TRUE(w.complete());
     return out;
 }
@@ -137,7 +139,8 @@ TEST(JsonWriter, PartsMakeUpTheSameText) {
                 ++parts;
             }, chunk);
             write(w, v);
-            EXPECT_LT(out.size(), chunk + 64);  // what is left is less than a part and a value
+            w.flush();
+            EXPECT_LT(out.size(), chunk);  // what is left is less than a part
             joined += out;
             ASSERT_EQ(joined, v.dump(1, ' ', false, json::error_handler_t::replace)) << doc << ", chunk " << chunk;
             if (chunk == 1 && joined.size() > 1) {
@@ -152,20 +155,53 @@ TEST(JsonWriter, NumbersAsDumpWritesThem) {
                      std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
                      std::nan(""), std::numeric_limits<double>::infinity()}) {
         std::string out;
-        JsonWriter(out, 1).value(d);
+        JsonWriter w(out, 1);
+        w.value(d).flush();
         EXPECT_EQ(out, json(d).dump()) << d;
     }
     std::string out;
     JsonWriter w(out, 1);
     w.begin_array().value(std::numeric_limits<long long>::min()).value(std::numeric_limits<unsigned long long>::max());
-    w.value(-1).value(7u).value(true).value("x").null().end_array();
+    w.value(-1).value(7u).value(true).value("x").null().end_array().flush();
     EXPECT_EQ(out, "[\n -9223372036854775808,\n 18446744073709551615,\n -1,\n 7,\n true,\n \"x\",\n null\n]");
+}
+
+// The fast path for numbers of 4 decimals against dump()'s own conversion:
+// every k / 10^4 for |k| up to 10^6 (fractions, powers of two, the 0.5 ulp
+// edges of small numbers), random ones up to 10^15, and doubles that are
+// near such numbers but not them (which it must leave to the other).
+TEST(JsonWriter, FourDecimalsAsDumpWritesThem) {
+    char fast[64], slow[64];
+    size_t taken = 0, tried = 0;
+    auto check = [&](double v) {
+        ++tried;
+        char* end = satinflow::decimal4(fast, v);
+        if (!end) return;
+        ++taken;
+        char* want = nlohmann::detail::to_chars(slow, slow + sizeof slow, v);
+        ASSERT_EQ(std::string(fast, end), std::string(slow, want)) << v;
+    };
+    for (long long k = -1000000; k <= 1000000; ++k) check(double(k) / 1e4);
+    std::mt19937_64 rng(4);
+    for (int i = 0; i < 300000; ++i) {
+        const double k = double(rng() % 1000000000000000ull);
+        const double v = k / 1e4 * ((rng() & 1) ? 1 : -1);
+        check(v);
+        check(std::nextafter(v, 0.0));
+        check(std::nextafter(v, HUGE_VAL));
+        check(std::round(k / 1e4 * 1e4 / 1e4));  // rounded as the data files round
+    }
+    EXPECT_EQ(satinflow::decimal4(fast, 0.0), nullptr);
+    EXPECT_EQ(satinflow::decimal4(fast, 0.00001), nullptr);
+    EXPECT_EQ(satinflow::decimal4(fast, 1e12), nullptr);
+    EXPECT_EQ(satinflow::decimal4(fast, 0.12345), nullptr);
+    EXPECT_GT(double(taken), 0.45 * double(tried));  // (about half the cases are near misses)
 }
 
 TEST(JsonWriter, EmptyContainersStayOnOneLine) {
     std::string out;
     JsonWriter w(out, 2);
-    w.begin_object().key("a").begin_array().end_array().key("b").begin_object().end_object().end_object();
+    w.begin_object().key("a").begin_array().end_array().key("b").begin_object().end_object().end_object().flush();
     EXPECT_EQ(out, "{\n  \"a\": [],\n  \"b\": {}\n}");
     EXPECT_TRUE(w.complete());
 }
@@ -181,7 +217,7 @@ TEST(JsonWriter, RefusesMisuse) {
         EXPECT_THROW(w.value(2), std::logic_error);  // a member without a name
         EXPECT_THROW(w.end_array(), std::logic_error);
         EXPECT_FALSE(w.complete());
-        w.key("c").value(3).end_object();
+        w.key("c").value(3).end_object().flush();
         EXPECT_TRUE(w.complete());
         EXPECT_THROW(w.value(4), std::logic_error);  // a second top value
         EXPECT_THROW(w.end_object(), std::logic_error);

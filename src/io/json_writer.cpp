@@ -1,17 +1,89 @@
 #include "io/json_writer.hpp"
 
 #include <charconv>
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 namespace satinflow {
 
-JsonWriter::JsonWriter(std::string& out, int indent) : out_(out), indent_(indent < 0 ? 0 : indent) {}
+char* decimal4(char* buf, double v) {
+    // v is k / 10^4 for an integer k under 10^15 (0 excluded: dump() writes
+    // its sign), so the decimal D = k / 10^4 is what v was rounded from: v is
+    // the double nearest to it. No decimal with fewer digits reads back as v
+    // (it would be 10^-4 or more from D, and v's neighbours are nearer), so D
+    // is the shortest, and Grisu2 finds it when it lies inside the interval
+    // it searches: the numbers that round to v, narrowed by about a
+    // thousandth of an ulp. D is taken where it is within 0.9 of the half
+    // gap to v's neighbour on its side.
+    const double a = std::fabs(v);
+    if (!(a < 1e11) || a == 0.0) return nullptr;
+    const double kd = std::nearbyint(a * 1e4);
+    if (kd / 1e4 != a || kd == 0.0) return nullptr;
+    const double e = std::fma(a, 1e4, -kd);  // (a - D) 10^4, the product exact
+    // The gap to the neighbour on D's side: an ulp of a (a is normal, at
+    // least 10^-4), half of it below a power of two.
+    const uint64_t bits = std::bit_cast<uint64_t>(a);
+    const double ulp = std::bit_cast<double>(((bits >> 52) - 52) << 52);
+    const double gap = e > 0 && (bits & ((uint64_t(1) << 52) - 1)) == 0 ? ulp / 2 : ulp;
+    if (!(std::fabs(e) < 0.45 * gap * 1e4)) return nullptr;
+    const auto k = static_cast<unsigned long long>(kd);
+    char* p = buf;
+    if (v < 0) *p++ = '-';
+    p = std::to_chars(p, buf + 40, k / 10000).ptr;
+    unsigned frac = unsigned(k % 10000);
+    *p++ = '.';
+    if (frac == 0) {
+        *p++ = '0';
+        return p;
+    }
+    char digits[4] = {char('0' + frac / 1000), char('0' + frac / 100 % 10), char('0' + frac / 10 % 10),
+                      char('0' + frac % 10)};
+    int n = 4;
+    while (digits[n - 1] == '0') --n;
+    for (int i = 0; i < n; ++i) *p++ = digits[i];
+    return p;
+}
+
+JsonWriter::JsonWriter(std::string& out, int indent)
+    : out_(out), indent_(indent < 0 ? 0 : indent), buffer_(std::make_unique_for_overwrite<char[]>(kBuffer)) {}
 
 JsonWriter::JsonWriter(std::string& out, int indent, std::function<void(std::string_view)> sink, size_t chunk)
-    : out_(out), indent_(indent < 0 ? 0 : indent), sink_(std::move(sink)), chunk_(chunk) {}
+    : out_(out), indent_(indent < 0 ? 0 : indent), sink_(std::move(sink)), chunk_(chunk),
+      buffer_(std::make_unique_for_overwrite<char[]>(kBuffer)) {}
+
+void JsonWriter::spill() {
+    out_.append(buffer_.get(), pos_);
+    pos_ = 0;
+    if (sink_ && out_.size() >= chunk_) {
+        sink_(out_);
+        out_.clear();
+    }
+}
+
+void JsonWriter::flush() { spill(); }
+
+void JsonWriter::raw(std::string_view s) {
+    if (s.size() <= 16) {  // (one fixed-size copy, without a call)
+        char* p = room(s.size());
+        for (size_t i = 0; i < s.size(); ++i) p[i] = s[i];
+        pos_ += s.size();
+        return;
+    }
+    if (s.size() > kBuffer / 2) {
+        spill();
+        out_.append(s);
+        spill();
+        return;
+    }
+    std::memcpy(room(s.size()), s.data(), s.size());
+    pos_ += s.size();
+}
 
 // A member's value follows its name; an array's element, and the first value
 // of all, start a line of their own (after a comma from the second on).
@@ -30,15 +102,39 @@ void JsonWriter::before_value() {
     next_line(l);
 }
 
+// A line break and the indentation of `depth` levels, after a comma or not.
+void JsonWriter::line_break(size_t depth, bool comma) {
+    const size_t spaces = depth * size_t(indent_);
+    if (spaces + 2 > kBuffer / 2) {
+        raw(comma ? ",\n" : "\n");
+        for (size_t left = spaces; left > 0;) {
+            const size_t n = std::min(left, kBuffer / 4);
+            std::memset(room(n), ' ', n);
+            pos_ += n;
+            left -= n;
+        }
+        return;
+    }
+    // (32 spaces written at once where they are enough, then the position
+    // moved past those wanted.)
+    static constexpr char kSpaces[33] = "                                ";
+    char* p = room(std::max<size_t>(spaces, 32) + 2);
+    if (comma) *p++ = ',';
+    *p++ = '\n';
+    if (spaces <= 32) std::memcpy(p, kSpaces, 32);
+    else std::memset(p, ' ', spaces);
+    pos_ = size_t(p + spaces - buffer_.get());
+}
+
 void JsonWriter::next_line(Level& l) {
-    raw(l.count ? ",\n" : "\n");
-    out_.append(depth_ * size_t(indent_), ' ');
+    line_break(depth_, l.count > 0);
     ++l.count;
 }
 
 void JsonWriter::open(bool object, char bracket) {
     before_value();
-    out_.push_back(bracket);
+    *room(1) = bracket;
+    ++pos_;
     if (levels_.size() == depth_) levels_.emplace_back();
     Level& l = levels_[depth_++];
     l.object = object;
@@ -51,11 +147,9 @@ void JsonWriter::close(bool object, char bracket) {
     if (depth_ == 0 || levels_[depth_ - 1].object != object || key_pending_)
         throw std::logic_error("JsonWriter: unbalanced nesting");
     const bool empty = levels_[--depth_].count == 0;
-    if (!empty) {
-        out_.push_back('\n');
-        out_.append(depth_ * size_t(indent_), ' ');
-    }
-    out_.push_back(bracket);
+    if (!empty) line_break(depth_, false);
+    *room(1) = bracket;
+    ++pos_;
 }
 
 JsonWriter& JsonWriter::begin_object() {
@@ -64,7 +158,7 @@ JsonWriter& JsonWriter::begin_object() {
 }
 JsonWriter& JsonWriter::end_object() {
     close(true, '}');
-    return done();
+    return *this;
 }
 JsonWriter& JsonWriter::begin_array() {
     open(false, '[');
@@ -72,7 +166,7 @@ JsonWriter& JsonWriter::begin_array() {
 }
 JsonWriter& JsonWriter::end_array() {
     close(false, ']');
-    return done();
+    return *this;
 }
 
 JsonWriter& JsonWriter::key(std::string_view name) {
@@ -93,49 +187,50 @@ JsonWriter& JsonWriter::value(double v) {
     before_value();
     if (!std::isfinite(v)) {
         raw("null");
-        return done();
+        return *this;
     }
-    // dump()'s own conversion: the shortest digits that read back as v
+    char buf[64];
+    char* end = decimal4(buf, v);
+    // Else dump()'s own conversion: the shortest digits that read back as v
     // (Grisu2), "x.0" for integral values, an exponent below 1e-4 and from
     // 1e15 on.
-    char buf[64];
-    char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
-    out_.append(buf, size_t(end - buf));
-    return done();
+    if (!end) end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
+    raw(std::string_view(buf, size_t(end - buf)));
+    return *this;
 }
 
 JsonWriter& JsonWriter::value(long long v) {
     before_value();
     char buf[24];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out_.append(buf, size_t(r.ptr - buf));
-    return done();
+    raw(std::string_view(buf, size_t(r.ptr - buf)));
+    return *this;
 }
 
 JsonWriter& JsonWriter::value(unsigned long long v) {
     before_value();
     char buf[24];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out_.append(buf, size_t(r.ptr - buf));
-    return done();
+    raw(std::string_view(buf, size_t(r.ptr - buf)));
+    return *this;
 }
 
 JsonWriter& JsonWriter::value(bool v) {
     before_value();
     raw(v ? "true" : "false");
-    return done();
+    return *this;
 }
 
 JsonWriter& JsonWriter::null() {
     before_value();
     raw("null");
-    return done();
+    return *this;
 }
 
 JsonWriter& JsonWriter::value(std::string_view s) {
     before_value();
     string(s);
-    return done();
+    return *this;
 }
 
 void JsonWriter::string(std::string_view s) {
@@ -143,12 +238,18 @@ void JsonWriter::string(std::string_view s) {
     // else goes through dump() itself.
     bool plain = true;
     for (const char c : s) plain = plain && c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
-    if (plain) {
-        out_.push_back('"');
-        out_.append(s);
-        out_.push_back('"');
+    if (plain && s.size() + 2 <= kBuffer / 2) {
+        char* p = room(s.size() + 2);
+        *p++ = '"';
+        std::memcpy(p, s.data(), s.size());
+        p[s.size()] = '"';
+        pos_ += s.size() + 2;
+    } else if (plain) {
+        raw("\"");
+        raw(s);
+        raw("\"");
     } else {
-        out_.append(nlohmann::json(std::string(s)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+        raw(nlohmann::json(std::string(s)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     }
 }
 

@@ -9,20 +9,32 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace satinflow {
 
+// The text dump() writes for a double that is a whole number of 10^-4 under
+// 10^11 in magnitude (as the data files' rounded numbers are), written into
+// buf (40 bytes or more); its end, or nullptr for any other double or where
+// it cannot be sure (then nlohmann::detail::to_chars gives it).
+char* decimal4(char* buf, double v);
+
 class JsonWriter {
 public:
-    // Appends to `out`; `indent` spaces a level (as dump(indent), indent >= 0).
+    // Appends to `out` (in pieces, through a buffer of its own: call
+    // flush() before reading `out`); `indent` spaces a level (as
+    // dump(indent), indent >= 0).
     JsonWriter(std::string& out, int indent);
     // The same, handing `out` to `sink` and emptying it whenever it holds
-    // `chunk` bytes or more after a value (so that a large document needs no
-    // buffer of its size); what is left at the end stays in `out`.
+    // `chunk` bytes or more (so that a large document needs no buffer of its
+    // size); what is left after flush() stays in `out`, under `chunk` bytes.
     JsonWriter(std::string& out, int indent, std::function<void(std::string_view)> sink, size_t chunk);
+
+    // Everything written so far into `out` (and on to the sink).
+    void flush();
 
     JsonWriter& begin_object();
     JsonWriter& end_object();
@@ -45,8 +57,9 @@ public:
     JsonWriter& value(const char* s) { return value(std::string_view(s)); }
     JsonWriter& null();
 
-    // Whether every opened object and array has been closed and one value written.
-    bool complete() const { return depth_ == 0 && top_written_; }
+    // Whether every opened object and array has been closed, one value
+    // written, and all of it flushed.
+    bool complete() const { return depth_ == 0 && top_written_ && pos_ == 0; }
 
 private:
     struct Level {
@@ -56,18 +69,20 @@ private:
     };
     void before_value();
     void next_line(Level& l);
+    void line_break(size_t depth, bool comma);
     void open(bool object, char bracket);
     void close(bool object, char bracket);
     void string(std::string_view s);  // quoted and escaped
-    void raw(std::string_view s) { out_.append(s); }
-    JsonWriter& done() {
-        if (sink_ && out_.size() >= chunk_) {
-            sink_(out_);
-            out_.clear();
-        }
-        return *this;
+    void raw(std::string_view s);
+    // n bytes of room at the buffer's end (n at most kBuffer / 2), where the
+    // caller writes and then moves pos_ on.
+    char* room(size_t n) {
+        if (pos_ + n > kBuffer) spill();
+        return buffer_.get() + pos_;
     }
+    void spill();
 
+    static constexpr size_t kBuffer = size_t(1) << 16;
     std::string& out_;
     int indent_;
     std::vector<Level> levels_;  // [0, depth_) in use; kept to reuse their names' storage
@@ -76,6 +91,8 @@ private:
     bool top_written_ = false;
     std::function<void(std::string_view)> sink_;
     size_t chunk_ = 0;
+    std::unique_ptr<char[]> buffer_;
+    size_t pos_ = 0;
 };
 
 }  // namespace satinflow

@@ -240,6 +240,7 @@ std::string skeleton_data_file(const SkeletonResult& result) {
     std::string out;
     JsonWriter w(out, 1);
     DataFile(w).result(result);
+    w.flush();
     out.push_back('\n');
     return out;
 }
@@ -253,6 +254,7 @@ void write_skeleton_data_file(const std::filesystem::path& path, const SkeletonR
     out.reserve(chunk + 4096);
     JsonWriter w(out, 1, [&](std::string_view part) { file.write(part); }, chunk);
     DataFile(w).result(result);
+    w.flush();
     out.push_back('\n');
     file.write(out);
     file.commit();
