@@ -124,8 +124,16 @@ target_link_libraries(satinflow_server PUBLIC satinflow PkgConfig::HTTPLIB)
 file(GLOB SATINFLOW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
 add_executable(satinflow_cli ${SATINFLOW_CLI_SOURCES})
 set_target_properties(satinflow_cli PROPERTIES OUTPUT_NAME satinflow)
-target_include_directories(satinflow_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(satinflow_cli PRIVATE satinflow satinflow_server CLI11::CLI11)
+target_include_directories(satinflow_cli PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/server)
+target_link_libraries(satinflow_cli PRIVATE satinflow CLI11::CLI11)
+
+# `satinflow serve` starts this program, next to satinflow (cli/main.cpp): the
+# HTTP library and what it loads stay out of every other command's start.
+add_executable(satinflow_serve ${CMAKE_SOURCE_DIR}/cli/server_main/main.cpp ${CMAKE_SOURCE_DIR}/cli/serve.cpp)
+set_target_properties(satinflow_serve PROPERTIES OUTPUT_NAME satinflow-serve)
+target_include_directories(satinflow_serve PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/cli)
+target_link_libraries(satinflow_serve PRIVATE satinflow satinflow_server CLI11::CLI11)
+add_dependencies(satinflow_cli satinflow_serve)
 
 if(SATINFLOW_TESTS)
   enable_testing()

@@ -5,12 +5,16 @@
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "batch.hpp"
 #include "outputs.hpp"
@@ -156,6 +160,17 @@ int run_check(const std::string& path, const CheckOptions& opt, bool json, bool 
     return strict && bad ? int(ExitCode::quality) : 0;
 }
 
+// `serve` is the program satinflow-serve, next to this one, started with the
+// same arguments (cli/server_main/main.cpp); returns only when it cannot be.
+int run_server_program(char** argv) {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    const fs::path server = (ec ? fs::path(argv[0]).parent_path() : self.parent_path()) / "satinflow-serve";
+    ::execv(server.c_str(), argv);
+    std::fprintf(stderr, "satinflow: cannot start the server %s: %s\n", server.c_str(), std::strerror(errno));
+    return int(ExitCode::internal);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -296,12 +311,12 @@ int main(int argc, char** argv) {
         const auto size = declared_image_size_of_file(path);
         return size && double(size->width) * double(size->height) * scale * scale >= double(huge_page_pixels);
     };
-    if (sv->parsed() || bt->parsed() || (sk->parsed() && large(input, sk_opt.scale)) ||
+    if (bt->parsed() || (sk->parsed() && large(input, sk_opt.scale)) ||
         (dg->parsed() && large(input, dg_opt.pipeline.scale)))
         restart_with_huge_pages(argv);
+    if (sv->parsed()) return run_server_program(argv);
 
     try {
-        if (sv->parsed()) return server::run_server(sv_opt);
         if (sk->parsed()) return run_skeleton(input, sk_opt, out_dir, json);
         if (dg->parsed() || tx->parsed() || bt->parsed()) {
             dg_opt.design.continuity = continuity == "tangent" ? ContinuityRule::tangent : ContinuityRule::global;

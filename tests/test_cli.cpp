@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <unistd.h>
 #include <cstdlib>
@@ -113,10 +115,57 @@ TEST(Cli, SvgLibraryIsLoadedOnlyToReadAnSvg) {
     ASSERT_EQ(png.code, 0) << png.err;
     ASSERT_NE(png.err.find("file=libcairo"), std::string::npos) << "no loader output to look at";
     EXPECT_EQ(png.err.find("file=librsvg"), std::string::npos);
+    EXPECT_EQ(png.err.find("file=libcpp-httplib"), std::string::npos);  // the server's, in satinflow-serve
+    EXPECT_EQ(png.err.find("file=libssl"), std::string::npos);
     const auto svg = satinflow::test::run_shell(cli + "digitize " + satinflow::test::shell_quote(root / "samples" / "badge.svg") +
                                      " --format dst -o " + satinflow::test::shell_quote(dir / "svg"), dir);
     ASSERT_EQ(svg.code, 0) << svg.err;
     EXPECT_NE(svg.err.find("file=librsvg"), std::string::npos);
+}
+
+// `satinflow serve` is the program satinflow-serve, started in its place:
+// it must come up on the port it is given (0: any), answer, and stop on
+// SIGTERM with exit code 0.
+TEST(Cli, ServeStartsTheServerProgram) {
+    fs::path dir = temp_dir("serve");
+    const fs::path log = dir / "serve.log";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        std::FILE* f = std::freopen(log.c_str(), "w", stderr);
+        if (!f) ::_exit(99);
+        ::execl(SATINFLOW_CLI, SATINFLOW_CLI, "serve", "--port", "0", "--workers", "1", static_cast<char*>(nullptr));
+        ::_exit(98);
+    }
+    int port = 0;
+    for (int i = 0; i < 200 && port == 0; ++i) {  // up to 20 s (a sanitizer build starts slowly)
+        ::usleep(100000);
+        const std::string text = slurp(log);
+        const size_t at = text.find("serving on http://127.0.0.1:");
+        if (at != std::string::npos) port = std::atoi(text.c_str() + at + std::strlen("serving on http://127.0.0.1:"));
+    }
+    int answer = -1;
+    if (port > 0) {
+        const std::string cmd = "exec 3<>/dev/tcp/127.0.0.1/" + std::to_string(port) +
+                                " && printf 'GET / HTTP/1.0\\r\\n\\r\\n' >&3 && head -c 12 <&3";
+        const CliRun r = [&] {
+            const fs::path out = dir / "answer.txt";
+            const int status = std::system(("bash -c \"" + cmd + "\" > '" + out.string() + "' 2>&1").c_str());
+            CliRun run;
+            run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            run.out = slurp(out);
+            return run;
+        }();
+        answer = r.out.rfind("HTTP/1.", 0) == 0 && r.out.find(" 200") != std::string::npos ? 200 : 0;
+        EXPECT_EQ(answer, 200) << r.out;
+    }
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_GT(port, 0) << slurp(log);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << slurp(log);
+    const std::string text = slurp(log);
+    EXPECT_NE(text.find("stopping"), std::string::npos) << text;
 }
 
 TEST(Cli, WorkingResolution) {

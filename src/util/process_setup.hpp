@@ -11,10 +11,11 @@
 //    program starts itself once more with it, unless the user set
 //    GLIBC_TUNABLES or SATINFLOW_NO_HUGEPAGES. If that fails it goes on.
 //    The second start costs about what the first did (loading the shared
-//    libraries: some 20 ms here, the skeleton of a 512 x 512 image and more),
-//    so the command-line tool restarts only where huge pages win that back:
-//    for images of huge_page_pixels working pixels and more, and for the
-//    server and batch runs, which last.
+//    libraries: 20 ms here when this was measured, 6 ms since the program
+//    stopped linking librsvg and the HTTP library), so the command-line tool
+//    restarts only where huge pages win that back: for images of
+//    huge_page_pixels working pixels and more, and for batch runs and the
+//    server, which last.
 // Neither applies under AddressSanitizer, which has its own allocator.
 // Besides, SIGXFSZ is ignored, so that a file size limit makes a write fail
 // (and be reported) rather than kill the program.
@@ -35,9 +36,11 @@ void restart_with_huge_pages(char** argv);
 // Both: the restart first (the benchmark tools, which always want it).
 void prepare_process(char** argv);
 
-// From this many working pixels on (4 MiB: 2048 x 2048), a single run of the
+// From this many working pixels on (1 Mi: 1024 x 1024), a single run of the
 // command-line tool is faster with huge pages than without, its second start
-// included (measured: 2048^2 about even, 4096^2 0.45 s against 0.64 s).
-inline constexpr uint64_t huge_page_pixels = uint64_t(1) << 22;
+// included (measured, the skeleton command, fastest of 9: 1024^2 63 ms with
+// huge pages from the start, 75 without, the second start about 7 ms; 512^2
+// 31 against 33, where the start costs more than it saves).
+inline constexpr uint64_t huge_page_pixels = uint64_t(1) << 20;
 
 }  // namespace satinflow
