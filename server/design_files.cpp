@@ -14,16 +14,12 @@
 namespace satinflow::server {
 namespace {
 
-std::string dump_file(const nlohmann::json& j) {
-    return j.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-}
-
 std::string make_file(const StoredDesign& s, std::string_view name) {
     const Design& d = s.design;
     if (name == "design.csv") return stitch_csv(d.stitches);
     if (name == "design.inkstitch.svg") return inkstitch_svg(d, s.options.stitch);
     if (name == "design.svg") return design_to_svg(d);
-    if (name == "design.json") return dump_file(design_to_json(d));
+    if (name == "design.json") return design_file(d);
     if (name == "preview.png") return preview_png(d.stitches, s.options.preview);
     if (name == "skeleton.json") return skeleton_data_file(s.skeleton->result());
     throw std::logic_error("no maker for " + std::string(name));

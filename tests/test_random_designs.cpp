@@ -141,7 +141,12 @@ void check_mask(const std::string& where, const Mask& m, Totals& t) {
         t.worst_large_coverage = std::min(t.worst_large_coverage, rep.coverage);
     }
 
-    const Design back = design_from_json(design_to_json(d));
+    // The file's text is written as it is produced; it must be the dump of
+    // the document built as values, and read back to the same design.
+    const std::string text = design_file(d);
+    EXPECT_TRUE(text == design_to_json(d).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n")
+        << where << ": the design file is not the dump of the design's document";
+    const Design back = design_from_json(nlohmann::json::parse(text));
     EXPECT_TRUE(back == d) << where << ": the design file does not read back to the same design";
 }
 

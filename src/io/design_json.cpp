@@ -19,6 +19,8 @@
 #include <string_view>
 
 #include "io/atomic_file.hpp"
+#include "io/json_builder.hpp"
+#include "io/json_writer.hpp"
 #include "satinflow/error.hpp"
 
 namespace satinflow {
@@ -53,187 +55,285 @@ const char* continuity_name(ContinuityRule r) {
 
 // ------------------------------------------------------------------ writer
 
-// A double as it is; null for non-finite values, which JSON cannot hold.
-json number(double v) {
-    if (!std::isfinite(v)) return nullptr;
-    return v;
-}
-
-json vec_json(Vec2 v) { return json::array({number(v.x), number(v.y)}); }
-
-json bezier_json(const Bezier& b) {
-    json a = json::array();
-    for (const Vec2& p : b.p) a.push_back(vec_json(p));
-    return a;
-}
-
-json end_json(const LineEnd& e) {
-    return json{{"on", end_on_name(e.on)},
-                {"id", e.id},
-                {"t", number(e.t)},
-                {"x", number(e.pos.x)},
-                {"y", number(e.pos.y)}};
-}
-
-// Row-major runs of equal labels; a run may continue into the next row.
-json labels_json(const ShapeDesign& s) {
-    json runs = json::array();
-    size_t k = 0;
-    while (k < s.labels.size()) {
-        size_t start = k;
-        while (k < s.labels.size() && s.labels[k] == s.labels[start]) ++k;
-        runs.push_back(json::array({s.labels[start], k - start}));
-    }
-    return json{{"origin", json::array({s.origin.x, s.origin.y})},
-                {"width", s.width},
-                {"height", s.height},
-                {"runs", std::move(runs)}};
-}
-
-json shape_json(const ShapeDesign& s) {
-    json contours = json::array();
-    for (const DesignContour& c : s.contours)
-        contours.push_back(json{{"hole", c.hole}, {"curves", c.curves}});
-
-    json boundary_curves = json::array();
-    for (const DesignBoundaryCurve& bc : s.boundary_curves)
-        boundary_curves.push_back(
-            json{{"id", bc.id}, {"contour", bc.contour}, {"control_points", bezier_json(bc.bezier)}});
-
-    json nodes = json::array();
-    for (const DesignNode& n : s.nodes)
-        nodes.push_back(json{{"id", n.id},
-                             {"kind", node_kind_name(n.kind)},
-                             {"position", vec_json(n.position)},
-                             {"radius", number(n.radius)},
-                             {"curves", n.curves}});
-
-    json skeleton_curves = json::array();
-    for (const DesignSkeletonCurve& sc : s.skeleton_curves)
-        skeleton_curves.push_back(json{{"id", sc.id},
-                                       {"chain", sc.chain},
-                                       {"control_points", bezier_json(sc.bezier)},
-                                       {"from", sc.from},
-                                       {"to", sc.to},
-                                       {"radius_from", number(sc.radius_from)},
-                                       {"radius_to", number(sc.radius_to)},
-                                       {"length", number(sc.length)}});
-
-    json merges = json::array();
-    for (const CurveMerge& m : s.merges)
-        merges.push_back(json{{"node", m.node}, {"curve_a", m.curve_a}, {"curve_b", m.curve_b}});
-
-    json clusters = json::array();
-    for (const BranchCluster& c : s.clusters) clusters.push_back(json{{"id", c.id}, {"nodes", c.nodes}});
-
-    json segment_boundaries = json::array();
-    for (const SegmentBoundary& sb : s.segment_boundaries)
-        segment_boundaries.push_back(json{{"id", sb.id},
-                                          {"node", sb.node},
-                                          {"cluster", sb.cluster},
-                                          {"skeleton_curve", sb.skeleton_curve},
-                                          {"skeleton_t", number(sb.skeleton_t)},
-                                          {"skeleton_point", vec_json(sb.skeleton_point)},
-                                          {"a", end_json(sb.a)},
-                                          {"b", end_json(sb.b)}});
-
-    json direction_lines = json::array();
-    for (const DirectionLine& dl : s.direction_lines)
-        direction_lines.push_back(json{{"id", dl.id},
-                                       {"kind", line_kind_name(dl.kind)},
-                                       {"region", dl.region},
-                                       {"skeleton_curve", dl.skeleton_curve},
-                                       {"skeleton_t", number(dl.skeleton_t)},
-                                       {"anchor", vec_json(dl.anchor)},
-                                       {"a", end_json(dl.a)},
-                                       {"b", end_json(dl.b)}});
-
-    json regions = json::array();
-    for (const Region& r : s.regions) {
-        json outline = json::array();
-        for (const auto& loop : r.outline) {
-            json points = json::array();
-            for (const Vec2& p : loop) points.push_back(vec_json(p));
-            outline.push_back(std::move(points));
-        }
-        regions.push_back(json{{"id", r.id},
-                               {"area", r.area},
-                               {"outline", std::move(outline)},
-                               {"skeleton_curves", r.skeleton_curves},
-                               {"segment_boundaries", r.segment_boundaries},
-                               {"neighbours", r.neighbours},
-                               {"direction_lines", r.direction_lines}});
-    }
-
-    return json{{"index", s.index},
-                {"layer", s.layer},
-                {"area", s.area},
-                {"holes", s.holes},
-                {"skeleton_vanished", s.skeleton_vanished},
-                {"contours", std::move(contours)},
-                {"boundary_curves", std::move(boundary_curves)},
-                {"nodes", std::move(nodes)},
-                {"skeleton_curves", std::move(skeleton_curves)},
-                {"merges", std::move(merges)},
-                {"clusters", std::move(clusters)},
-                {"segment_boundaries", std::move(segment_boundaries)},
-                {"direction_lines", std::move(direction_lines)},
-                {"regions", std::move(regions)},
-                {"labels", labels_json(s)}};
-}
-
-}  // namespace
-
 const char* const command_names[] = {"stitch", "jump", "trim", "color_change"};
 const char* const role_names[] = {"satin", "underlay", "fill", "running", "travel", "lock", "jump"};
 
-json thread_json(const Thread& t) { return json{{"r", t.r}, {"g", t.g}, {"b", t.b}, {"name", t.name}}; }
+// The document, member by member in name order, written to W: JsonWriter
+// (the file's text) or JsonBuilder (nlohmann::json values). Doubles go as
+// they are (null where not finite, which JSON cannot hold).
+template <class W>
+class DesignDocument {
+public:
+    explicit DesignDocument(W& w) : w_(w) {}
 
-json stitches_json(const StitchPlan& p) {
-    json threads = json::array(), commands = json::array();
-    for (const Thread& t : p.threads) threads.push_back(thread_json(t));
-    for (const Stitch& st : p.stitches)
-        commands.push_back(json::array({command_names[int(st.command)], role_names[int(st.role)], number(st.at.x), number(st.at.y)}));
-    return json{{"width_mm", number(p.width_mm)}, {"height_mm", number(p.height_mm)}, {"threads", std::move(threads)},
-                {"commands", std::move(commands)}};
-}
+    void design(const Design& d) {
+        const SkeletonOptions& so = d.skeleton_options;
+        const DesignOptions& o = d.options;
+        w_.begin_object();
+        w_.key("design_options").begin_object();
+        w_.key("continuity").value(continuity_name(o.continuity));
+        w_.key("joint_angle_deg").value(o.joint_angle_deg);
+        w_.key("long_curve_px").value(o.long_curve_px);
+        w_.key("long_cut_curve_px").value(o.long_cut_curve_px);
+        w_.end_object();
+        w_.key("format").value("satinflow-design");
+        w_.key("image").begin_object();
+        w_.key("height").value(d.image_height);
+        w_.key("width").value(d.image_width);
+        w_.end_object();
+        w_.key("layers").begin_array();
+        for (const ColorLayer& l : d.layers) {
+            w_.begin_object();
+            w_.key("from_image").value(l.from_image);
+            w_.key("id").value(l.id);
+            w_.key("thread");
+            thread(l.thread);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("px_per_mm").value(d.px_per_mm);
+        w_.key("scale").value(d.scale);
+        w_.key("shapes").begin_array();
+        for (const ShapeDesign& s : d.shapes) shape(s);
+        w_.end_array();
+        w_.key("skeleton_options").begin_object();
+        w_.key("T").value(so.T);
+        w_.key("linear").value(so.linear);
+        w_.key("mapping").value(so.mapping);
+        w_.key("s").value(so.s);
+        w_.key("square_end_s").value(so.square_end_s);
+        w_.key("vector_T").value(so.vector_T);
+        w_.end_object();
+        w_.key("source").value(d.source);
+        w_.key("specks").begin_object();
+        w_.key("hole_pixels").value(d.specks.hole_pixels);
+        w_.key("holes").value(d.specks.holes);
+        w_.key("min_area_mm2").value(d.min_area_mm2);
+        w_.key("shape_pixels").value(d.specks.shape_pixels);
+        w_.key("shapes").value(d.specks.shapes);
+        w_.end_object();
+        // The stitch plan, once the design is sewn.
+        if (!d.stitches.stitches.empty() || !d.stitches.threads.empty()) {
+            w_.key("stitches");
+            stitches(d.stitches);
+        }
+        w_.key("units").value("px");
+        w_.key("version").value(design_json_version);
+        w_.key("working").begin_object();
+        w_.key("height").value(d.working_height);
+        w_.key("width").value(d.working_width);
+        w_.end_object();
+        w_.end_object();
+    }
+
+private:
+    void vec(Vec2 v) { w_.begin_array().value(v.x).value(v.y).end_array(); }
+    void bezier(const Bezier& b) {
+        w_.begin_array();
+        for (const Vec2& p : b.p) vec(p);
+        w_.end_array();
+    }
+    template <class T>
+    void ints(const std::vector<T>& values) {
+        w_.begin_array();
+        for (const T& v : values) w_.value(v);
+        w_.end_array();
+    }
+    void end(const LineEnd& e) {
+        w_.begin_object();
+        w_.key("id").value(e.id);
+        w_.key("on").value(end_on_name(e.on));
+        w_.key("t").value(e.t);
+        w_.key("x").value(e.pos.x);
+        w_.key("y").value(e.pos.y);
+        w_.end_object();
+    }
+    // Row-major runs of equal labels; a run may continue into the next row.
+    void labels(const ShapeDesign& s) {
+        w_.begin_object();
+        w_.key("height").value(s.height);
+        w_.key("origin").begin_array().value(s.origin.x).value(s.origin.y).end_array();
+        w_.key("runs").begin_array();
+        size_t k = 0;
+        while (k < s.labels.size()) {
+            const size_t start = k;
+            while (k < s.labels.size() && s.labels[k] == s.labels[start]) ++k;
+            w_.begin_array().value(s.labels[start]).value(k - start).end_array();
+        }
+        w_.end_array();
+        w_.key("width").value(s.width);
+        w_.end_object();
+    }
+    void thread(const Thread& t) {
+        w_.begin_object();
+        w_.key("b").value(t.b);
+        w_.key("g").value(t.g);
+        w_.key("name").value(t.name);
+        w_.key("r").value(t.r);
+        w_.end_object();
+    }
+    void stitches(const StitchPlan& p) {
+        w_.begin_object();
+        w_.key("commands").begin_array();
+        for (const Stitch& st : p.stitches)
+            w_.begin_array()
+                .value(command_names[int(st.command)])
+                .value(role_names[int(st.role)])
+                .value(st.at.x)
+                .value(st.at.y)
+                .end_array();
+        w_.end_array();
+        w_.key("height_mm").value(p.height_mm);
+        w_.key("threads").begin_array();
+        for (const Thread& t : p.threads) thread(t);
+        w_.end_array();
+        w_.key("width_mm").value(p.width_mm);
+        w_.end_object();
+    }
+
+    void shape(const ShapeDesign& s) {
+        w_.begin_object();
+        w_.key("area").value(s.area);
+        w_.key("boundary_curves").begin_array();
+        for (const DesignBoundaryCurve& bc : s.boundary_curves) {
+            w_.begin_object();
+            w_.key("contour").value(bc.contour);
+            w_.key("control_points");
+            bezier(bc.bezier);
+            w_.key("id").value(bc.id);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("clusters").begin_array();
+        for (const BranchCluster& c : s.clusters) {
+            w_.begin_object();
+            w_.key("id").value(c.id);
+            w_.key("nodes");
+            ints(c.nodes);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("contours").begin_array();
+        for (const DesignContour& c : s.contours) {
+            w_.begin_object();
+            w_.key("curves");
+            ints(c.curves);
+            w_.key("hole").value(c.hole);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("direction_lines").begin_array();
+        for (const DirectionLine& dl : s.direction_lines) {
+            w_.begin_object();
+            w_.key("a");
+            end(dl.a);
+            w_.key("anchor");
+            vec(dl.anchor);
+            w_.key("b");
+            end(dl.b);
+            w_.key("id").value(dl.id);
+            w_.key("kind").value(line_kind_name(dl.kind));
+            w_.key("region").value(dl.region);
+            w_.key("skeleton_curve").value(dl.skeleton_curve);
+            w_.key("skeleton_t").value(dl.skeleton_t);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("holes").value(s.holes);
+        w_.key("index").value(s.index);
+        w_.key("labels");
+        labels(s);
+        w_.key("layer").value(s.layer);
+        w_.key("merges").begin_array();
+        for (const CurveMerge& m : s.merges) {
+            w_.begin_object();
+            w_.key("curve_a").value(m.curve_a);
+            w_.key("curve_b").value(m.curve_b);
+            w_.key("node").value(m.node);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("nodes").begin_array();
+        for (const DesignNode& n : s.nodes) {
+            w_.begin_object();
+            w_.key("curves");
+            ints(n.curves);
+            w_.key("id").value(n.id);
+            w_.key("kind").value(node_kind_name(n.kind));
+            w_.key("position");
+            vec(n.position);
+            w_.key("radius").value(n.radius);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("regions").begin_array();
+        for (const Region& r : s.regions) {
+            w_.begin_object();
+            w_.key("area").value(r.area);
+            w_.key("direction_lines");
+            ints(r.direction_lines);
+            w_.key("id").value(r.id);
+            w_.key("neighbours");
+            ints(r.neighbours);
+            w_.key("outline").begin_array();
+            for (const auto& loop : r.outline) {
+                w_.begin_array();
+                for (const Vec2& p : loop) vec(p);
+                w_.end_array();
+            }
+            w_.end_array();
+            w_.key("segment_boundaries");
+            ints(r.segment_boundaries);
+            w_.key("skeleton_curves");
+            ints(r.skeleton_curves);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("segment_boundaries").begin_array();
+        for (const SegmentBoundary& sb : s.segment_boundaries) {
+            w_.begin_object();
+            w_.key("a");
+            end(sb.a);
+            w_.key("b");
+            end(sb.b);
+            w_.key("cluster").value(sb.cluster);
+            w_.key("id").value(sb.id);
+            w_.key("node").value(sb.node);
+            w_.key("skeleton_curve").value(sb.skeleton_curve);
+            w_.key("skeleton_point");
+            vec(sb.skeleton_point);
+            w_.key("skeleton_t").value(sb.skeleton_t);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("skeleton_curves").begin_array();
+        for (const DesignSkeletonCurve& sc : s.skeleton_curves) {
+            w_.begin_object();
+            w_.key("chain").value(sc.chain);
+            w_.key("control_points");
+            bezier(sc.bezier);
+            w_.key("from").value(sc.from);
+            w_.key("id").value(sc.id);
+            w_.key("length").value(sc.length);
+            w_.key("radius_from").value(sc.radius_from);
+            w_.key("radius_to").value(sc.radius_to);
+            w_.key("to").value(sc.to);
+            w_.end_object();
+        }
+        w_.end_array();
+        w_.key("skeleton_vanished").value(s.skeleton_vanished);
+        w_.end_object();
+    }
+
+    W& w_;
+};
+
+}  // namespace
 
 json design_to_json(const Design& d) {
-    const SkeletonOptions& so = d.skeleton_options;
-    const DesignOptions& o = d.options;
-    json shapes = json::array();
-    for (const ShapeDesign& s : d.shapes) shapes.push_back(shape_json(s));
-    json layers = json::array();
-    for (const ColorLayer& l : d.layers)
-        layers.push_back(json{{"id", l.id}, {"thread", thread_json(l.thread)}, {"from_image", l.from_image}});
-    json out{{"format", "satinflow-design"},
-                {"version", design_json_version},
-                {"units", "px"},
-                {"px_per_mm", number(d.px_per_mm)},
-                {"scale", number(d.scale)},
-                {"source", d.source},
-                {"image", json{{"width", d.image_width}, {"height", d.image_height}}},
-                {"working", json{{"width", d.working_width}, {"height", d.working_height}}},
-                {"skeleton_options", json{{"T", number(so.T)},
-                                          {"linear", so.linear},
-                                          {"s", number(so.s)},
-                                          {"vector_T", number(so.vector_T)},
-                                          {"mapping", so.mapping},
-                                          {"square_end_s", number(so.square_end_s)}}},
-                {"design_options", json{{"continuity", continuity_name(o.continuity)},
-                                        {"long_curve_px", number(o.long_curve_px)},
-                                        {"long_cut_curve_px", number(o.long_cut_curve_px)},
-                                        {"joint_angle_deg", number(o.joint_angle_deg)}}},
-                {"layers", std::move(layers)},
-                {"specks", json{{"min_area_mm2", number(d.min_area_mm2)},
-                                {"shapes", d.specks.shapes},
-                                {"shape_pixels", d.specks.shape_pixels},
-                                {"holes", d.specks.holes},
-                                {"hole_pixels", d.specks.hole_pixels}}},
-                {"shapes", std::move(shapes)}};
-    // The stitch plan, once the design is sewn.
-    if (!d.stitches.stitches.empty() || !d.stitches.threads.empty()) out["stitches"] = stitches_json(d.stitches);
-    return out;
+    JsonBuilder b;
+    DesignDocument<JsonBuilder>(b).design(d);
+    return b.take();
 }
 
 // ------------------------------------------------------------------ reader
@@ -861,9 +961,15 @@ Design read_design_file(const std::string& path) {
     return design_from_json(j);
 }
 
-void write_design_file(const std::string& path, const Design& design) {
-    write_file_atomic(path,
-                      design_to_json(design).dump(1, ' ', false, json::error_handler_t::replace) + "\n");
+std::string design_file(const Design& design) {
+    std::string out;
+    JsonWriter w(out, 1);
+    DesignDocument<JsonWriter>(w).design(design);
+    w.flush();
+    out.push_back('\n');
+    return out;
 }
+
+void write_design_file(const std::string& path, const Design& design) { write_file_atomic(path, design_file(design)); }
 
 }  // namespace satinflow

@@ -42,8 +42,12 @@ Design design_from_json(const nlohmann::json& document);
 // unreadable, over design_max_file_bytes or not JSON.
 Design read_design_file(const std::string& path);
 
-// Writes design_to_json(design).dump(1) and a newline via write_file_atomic
-// (OutputError on failure). Invalid UTF-8 in `source` is replaced by U+FFFD.
+// The text of design_to_json(design).dump(1) and a newline, written as it
+// is produced (no document built). Invalid UTF-8 in `source` is replaced by
+// U+FFFD.
+std::string design_file(const Design& design);
+
+// design_file(design) via write_file_atomic (OutputError on failure).
 void write_design_file(const std::string& path, const Design& design);
 
 }  // namespace satinflow
