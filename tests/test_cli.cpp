@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <csignal>
+#include <fcntl.h>
 #include <cstring>
 #include <cstdio>
 #include <unistd.h>
@@ -23,10 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-    int code = -1;
-    std::string out, err;
-};
+using satinflow::test::CliRun;
+using satinflow::test::run_cli;
 
 fs::path temp_dir(std::string name) {
     for (auto& c : name)
@@ -42,17 +41,6 @@ std::string slurp(const fs::path& p) {
     std::stringstream ss;
     ss << f.rdbuf();
     return ss.str();
-}
-
-CliRun run_cli(const std::string& args, const fs::path& dir) {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    std::string cmd = std::string(SATINFLOW_CLI) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
 }
 
 void write_bytes(const fs::path& p, const std::string& bytes) {
@@ -110,14 +98,14 @@ TEST(Cli, SvgLibraryIsLoadedOnlyToReadAnSvg) {
     fs::path dir = temp_dir("rsvg_on_demand");
     const fs::path root(SATINFLOW_SOURCE_DIR);
     const std::string cli = "LD_DEBUG=files " + satinflow::test::shell_quote(SATINFLOW_CLI) + " ";
-    const auto png = satinflow::test::run_shell(cli + "skeleton " + satinflow::test::shell_quote(root / "samples" / "B.png") +
+    const CliRun png = satinflow::test::run_shell(cli + "skeleton " + satinflow::test::shell_quote(root / "samples" / "B.png") +
                                      " -o " + satinflow::test::shell_quote(dir / "png"), dir);
     ASSERT_EQ(png.code, 0) << png.err;
     ASSERT_NE(png.err.find("file=libcairo"), std::string::npos) << "no loader output to look at";
     EXPECT_EQ(png.err.find("file=librsvg"), std::string::npos);
     EXPECT_EQ(png.err.find("file=libcpp-httplib"), std::string::npos);  // the server's, in satinflow-serve
     EXPECT_EQ(png.err.find("file=libssl"), std::string::npos);
-    const auto svg = satinflow::test::run_shell(cli + "digitize " + satinflow::test::shell_quote(root / "samples" / "badge.svg") +
+    const CliRun svg = satinflow::test::run_shell(cli + "digitize " + satinflow::test::shell_quote(root / "samples" / "badge.svg") +
                                      " --format dst -o " + satinflow::test::shell_quote(dir / "svg"), dir);
     ASSERT_EQ(svg.code, 0) << svg.err;
     EXPECT_NE(svg.err.find("file=librsvg"), std::string::npos);
@@ -131,9 +119,9 @@ TEST(Cli, ServeStartsTheServerProgram) {
     const fs::path log = dir / "serve.log";
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        std::FILE* f = std::freopen(log.c_str(), "w", stderr);
-        if (!f) ::_exit(99);
+    if (pid == 0) {  // (only calls that are safe between fork and exec)
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd < 0 || ::dup2(fd, 2) < 0) ::_exit(99);
         ::execl(SATINFLOW_CLI, SATINFLOW_CLI, "serve", "--port", "0", "--workers", "1", static_cast<char*>(nullptr));
         ::_exit(98);
     }
