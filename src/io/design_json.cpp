@@ -1,7 +1,10 @@
 // Design file writer and reader. The writer maps every field of design.hpp to
-// a key of the same name (except where docs/design-json.md says otherwise);
-// nlohmann::json keeps object keys sorted and prints doubles in a form that
-// parses back to the same bits, so the dump depends on the design alone.
+// a key of the same name (except where docs/design-json.md says otherwise),
+// keys in name order as nlohmann::json keeps them, doubles in a form that
+// parses back to the same bits, so the file depends on the design alone. It
+// is one description of the document (DesignDocument) written either as
+// text while it is produced (JsonWriter: the file) or as nlohmann::json
+// values (JsonBuilder: design_to_json), the text being the values' dump(1).
 //
 // The reader walks the expected structure only, checks each value's type and
 // range before using it, and checks each id against the size of the array it
