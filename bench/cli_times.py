@@ -47,6 +47,14 @@ def main():
         print(f"{program}: end to end, {a.runs} runs each, --threads {a.threads} "
               f"({os.cpu_count()} cores here); wall ms, fastest / median")
         print()
+        start = []
+        for k in range(a.runs):
+            t0 = time.perf_counter()
+            subprocess.run([str(program), "--version"], check=True, stdout=subprocess.DEVNULL,
+                           env=dict(os.environ, SATINFLOW_NO_HUGEPAGES="1"))
+            start.append(1e3 * (time.perf_counter() - t0))
+        print(f"program start (--version, no huge-page restart): {min(start):.1f} / {statistics.median(start):.1f}")
+        print()
         print("| input | pixels | skeleton | digitize |")
         print("|---|---:|---:|---:|")
         for image in inputs:

@@ -199,7 +199,8 @@ JsonWriter& JsonWriter::value(double v) {
     return *this;
 }
 
-JsonWriter& JsonWriter::value(long long v) {
+template <class Integer>
+JsonWriter& JsonWriter::integer(Integer v) {
     before_value();
     char buf[24];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -207,13 +208,8 @@ JsonWriter& JsonWriter::value(long long v) {
     return *this;
 }
 
-JsonWriter& JsonWriter::value(unsigned long long v) {
-    before_value();
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    raw(std::string_view(buf, size_t(r.ptr - buf)));
-    return *this;
-}
+JsonWriter& JsonWriter::value(long long v) { return integer(v); }
+JsonWriter& JsonWriter::value(unsigned long long v) { return integer(v); }
 
 JsonWriter& JsonWriter::value(bool v) {
     before_value();

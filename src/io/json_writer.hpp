@@ -67,6 +67,8 @@ private:
         size_t count = 0;
         std::string last_key;  // an object's last member name
     };
+    template <class Integer>
+    JsonWriter& integer(Integer v);
     void before_value();
     void next_line(Level& l);
     void line_break(size_t depth, bool comma);

@@ -4,7 +4,6 @@
 // sorted by name, so either text depends on nothing but its content.
 #include "io/skeleton_json.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "io/atomic_file.hpp"
