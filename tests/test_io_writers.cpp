@@ -12,11 +12,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -476,6 +479,44 @@ TEST(SkeletonSvg, Numbers) {
     EXPECT_EQ(svg_number(1e-9), "0");
     EXPECT_EQ(svg_number(100.0), "100");  // zeros before the point stay
     EXPECT_EQ(svg_number(std::nan("")), "0");
+}
+
+// svg_number against its definition: std::to_chars with three fixed
+// decimals, trailing zeros and a bare point trimmed, "-0" as "0" (and "0"
+// where the number does not fit 64 characters). The values
+// its shortcut takes (v * 1000 an integer: whole and half pixels, thousandths)
+// and their neighbours one unit in the last place away, which it must not
+// take, and random values of every magnitude it is used at.
+TEST(SkeletonSvg, NumbersAreFixedThreeDecimalsTrimmed) {
+    auto reference = [](double v) -> std::string {
+        if (!std::isfinite(v)) return "0";
+        char buf[64];  // (a number too long for it, above 1e60, is written "0")
+        auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+        if (ec != std::errc()) return "0";
+        std::string s(buf, end);
+        while (s.back() == '0') s.pop_back();
+        if (s.back() == '.') s.pop_back();
+        return s == "-0" ? "0" : s;
+    };
+    std::vector<double> values = {0.0, -0.0, 1e15, -1e15, 999999999999999.9, 1125899906842623.5,
+                                  4503599627370495.5, 9007199254740993.0, 1e300, -1e-300,
+                                  std::numeric_limits<double>::infinity(), 0.0005, -0.0005, 0.0015, 2.0005};
+    for (int64_t k = -2'000'000; k <= 2'000'000; ++k) {
+        values.push_back(double(k) / 1000.0);
+        if (k % 7 == 0) values.push_back(double(k) * 0.5);
+    }
+    std::mt19937_64 rng(7);
+    for (int i = 0; i < 200'000; ++i) {
+        const double scale = std::pow(10.0, std::uniform_int_distribution<int>(-4, 16)(rng));
+        values.push_back(std::uniform_real_distribution<double>(-scale, scale)(rng));
+    }
+    size_t checked = 0;
+    for (const double v : values)
+        for (const double x : {v, std::nextafter(v, 1e300), std::nextafter(v, -1e300)}) {
+            ASSERT_EQ(svg_number(x), reference(x)) << std::setprecision(17) << x;
+            ++checked;
+        }
+    EXPECT_GT(checked, 12'000'000u);
 }
 
 TEST(SkeletonSvg, Structure) {

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "raster/runs.hpp"
+
 namespace satinflow {
 
 namespace {
@@ -25,23 +27,26 @@ constexpr std::array<std::string_view, 12> palette = {
 // The shape's pixels as horizontal runs, one subpath per run.
 void shape_layer(SvgWriter& w, const ShapeSkeleton& s) {
     const Mask& m = s.mask;
-    SvgWriter d;
+    const size_t before = w.size();
+    w << "<path id=\"shape-" << s.index << "\" d=\"";
     bool any = false;
     for (int y = 0; y < m.height; ++y) {
-        int x = 0;
-        while (x < m.width) {
-            if (!m.at(x, y)) { ++x; continue; }
-            int start = x;
-            while (x < m.width && m.at(x, y)) ++x;
-            int len = x - start;
-            if (any) d << " ";
+        const uint8_t* row = m.data.data() + size_t(y) * m.width;
+        for (int x = next_pixel(row, 0, m.width, true); x < m.width; x = next_pixel(row, x, m.width, true)) {
+            const int start = x;
+            x = next_pixel(row, x, m.width, false);
+            const int len = x - start;
+            if (any) w << " ";
             any = true;
-            d << "M" << double(s.origin.x + start) - 0.5 << " " << double(s.origin.y + y) - 0.5
+            w << "M" << double(s.origin.x + start) - 0.5 << " " << double(s.origin.y + y) - 0.5
               << "h" << len << "v1h" << -len << "z";
         }
     }
-    if (!any) return;
-    w << "<path id=\"shape-" << s.index << "\" d=\"" << d.take() << "\"/>\n";
+    if (!any) {
+        w.truncate(before);
+        return;
+    }
+    w << "\"/>\n";
 }
 
 void skeleton_pixels_layer(SvgWriter& w, const ShapeSkeleton& s) {

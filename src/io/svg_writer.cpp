@@ -1,23 +1,80 @@
 #include "io/svg_writer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 namespace satinflow {
 
-std::string svg_number(double v) {
-    if (!std::isfinite(v)) return "0";
+namespace {
+
+// Appends the decimal digits of n.
+void append_integer(std::string& out, int64_t n) {
+    char buf[24];
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, n);
+    out.append(buf, end);
+}
+
+}  // namespace
+
+void append_svg_number(std::string& out, double v) {
+    if (!std::isfinite(v)) {
+        out += '0';
+        return;
+    }
+    // Where v * 1000 comes out an integer m (as for whole and half pixel
+    // coordinates), v rounded to three decimals is m / 1000: below 10^15 the
+    // product's rounding moved it by at most 1/8, far from the half that
+    // would change the third decimal (and a true half is representable
+    // there, so it never rounds onto an integer). Then m's digits are the
+    // text, without the formatting of a double.
+    const double thousandths = v * 1000.0;
+    if (std::abs(thousandths) < 1e15 && thousandths == std::floor(thousandths)) {
+        const int64_t m = int64_t(thousandths);
+        const int64_t whole = m / 1000;
+        int64_t fraction = m % 1000;
+        if (m < 0) {
+            out += '-';
+            append_integer(out, -whole);
+            fraction = -fraction;
+        } else {
+            append_integer(out, whole);
+        }
+        if (fraction == 0) return;
+        char digits[4] = {'.', char('0' + fraction / 100), char('0' + fraction / 10 % 10), char('0' + fraction % 10)};
+        size_t n = 4;
+        while (digits[n - 1] == '0') --n;
+        out.append(digits, n);
+        return;
+    }
     char buf[64];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
-    if (ec != std::errc()) return "0";  // cannot happen below 1e60
-    std::string s(buf, end);
-    // Trim trailing zeros of the fraction, then a bare point.
-    if (s.find('.') != std::string::npos) {
-        while (s.back() == '0') s.pop_back();
-        if (s.back() == '.') s.pop_back();
+    if (ec != std::errc()) {  // cannot happen below 1e60
+        out += '0';
+        return;
     }
-    if (s == "-0") s = "0";
+    // Trim trailing zeros of the fraction, then a bare point.
+    if (std::find(buf, end, '.') != end) {
+        while (end[-1] == '0') --end;
+        if (end[-1] == '.') --end;
+    }
+    if (end - buf == 2 && buf[0] == '-' && buf[1] == '0') {
+        out += '0';
+        return;
+    }
+    out.append(buf, end);
+}
+
+std::string svg_number(double v) {
+    std::string s;
+    append_svg_number(s, v);
     return s;
+}
+
+SvgWriter& SvgWriter::operator<<(int v) {
+    append_integer(out_, v);
+    return *this;
 }
 
 // Text for XML character data and attributes: markup characters escaped,
