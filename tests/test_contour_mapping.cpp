@@ -358,6 +358,47 @@ DiskCase random_disk_case(int w, int h, double skeleton_density, unsigned seed, 
     return c;
 }
 
+TEST(Reconstruction, LargeDisksEqualBruteForce) {
+    // Disks of squared radius 2^16 and more (whose rows are not kept in a
+    // table) among small ones, framed and touching the crop's edge: a disk
+    // shape of radius 300 with its centre and random pixels as centres.
+    std::mt19937 rng(13);
+    for (const bool framed : {true, false}) {
+        const int w = framed ? 620 : 600, h = w;
+        const double c = (w - 1) / 2.0;
+        Mask shape(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) shape.at(x, y) = (x - c) * (x - c) + (y - c) * (y - c) <= 300.0 * 300.0;
+        if (!framed)
+            for (int y = 0; y < h; ++y) shape.at(0, y) = 1;  // a column on the edge
+        std::vector<int32_t> d2;
+        feature_transform(shape, &d2);
+        std::vector<int32_t> centres;
+        for (int k = 0; k < 6; ++k)  // within 44 pixels of the middle: radius 256 and more
+            centres.push_back(int32_t((h / 2 + int(rng() % 61) - 30) * w + w / 2 + int(rng() % 61) - 30));
+        while (centres.size() < 40) {
+            const int32_t i = int32_t(rng() % (size_t(w) * h));
+            if (shape.data[size_t(i)]) centres.push_back(i);
+        }
+        int large = 0;
+        for (const int32_t i : centres) large += d2[size_t(i)] >= (1 << 16);
+        ASSERT_GE(large, 6);
+        size_t area = 0, missed = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (!shape.at(x, y)) continue;
+                ++area;
+                bool covered = false;
+                for (const int32_t i : centres) {
+                    const int kx = i % w, ky = i / w;
+                    covered = covered || int64_t(x - kx) * (x - kx) + int64_t(y - ky) * (y - ky) < d2[size_t(i)];
+                }
+                missed += !covered;
+            }
+        EXPECT_DOUBLE_EQ(reconstruction_error(shape, centres, d2), double(missed) / double(area)) << framed;
+    }
+}
+
 TEST(Reconstruction, AnyOrderOfTheCentresGivesTheSameError) {
     // The centres' order (and repeats) only changes the speed: shuffled,
     // with some pixels twice, the error is the raster-order one, which the

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <vector>
 
 #include "raster/row_divider.hpp"
 #include "raster/runs.hpp"
@@ -68,6 +70,39 @@ RowCount uncovered_in_row(const uint8_t* mask, const Counter* d, int w) {
     return c;
 }
 
+// Row dy of the disk {p : |p - k|^2 < d} spans |dx| <= half, the largest
+// half with half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
+// doubles (d < 2^52, and the square root of an integer is never rounded up
+// onto the next integer), and without the branches of an incremental search,
+// which the processor cannot guess.
+int64_t disk_half(int64_t d, int64_t dy) { return int64_t(std::sqrt(double(d - 1 - dy * dy))); }
+
+// The halves of every row of a disk (dy = 0, 1, ... while dy^2 < d), for
+// squared radii below kLimit, each made the first time it is asked for: the
+// skeleton's squared radii are few distinct integers, so most disks cost
+// no square root.
+class DiskRows {
+public:
+    static constexpr int32_t kLimit = 1 << 16;
+    std::span<const int32_t> of(int32_t d) {
+        if (size_t(d) >= rows_.size()) rows_.resize(size_t(d) + 1, {-1, 0});
+        Rows& r = rows_[size_t(d)];
+        if (r.first < 0) {
+            r.first = int32_t(halves_.size());
+            for (int64_t dy = 0; dy * dy < d; ++dy) halves_.push_back(int32_t(disk_half(d, dy)));
+            r.count = int32_t(halves_.size()) - r.first;
+        }
+        return {halves_.data() + r.first, size_t(r.count)};
+    }
+
+private:
+    struct Rows {
+        int32_t first, count;  // where a squared radius's halves begin (-1 before it is asked for), how many
+    };
+    std::vector<Rows> rows_;  // by squared radius
+    std::vector<int32_t> halves_;
+};
+
 // Counter: the difference array's element. `Framed`: the shape has a frame
 // of background, so no disk reaches the crop's edge (a disk holds no
 // background pixel) and its intervals need no clamping.
@@ -92,6 +127,7 @@ double error_of(const Mask& shape, std::span<const int32_t> centres, const Squar
     // array is crop-sized and cold by now, and the skeleton is spread over it.
     constexpr size_t kAhead = 16;
     const RowDivider rows(uint32_t(std::max(w, 1)));  // a centre's column and row without a division
+    DiskRows disk_rows;
     for (size_t k = 0; k < centres.size(); ++k) {
         if (k + kAhead < centres.size()) distance2.prefetch(size_t(centres[k + kAhead]));
         const int32_t i = centres[k];
@@ -99,13 +135,16 @@ double error_of(const Mask& shape, std::span<const int32_t> centres, const Squar
         rows.split(uint32_t(i), ux, uy);
         const int y = int(uy), x = int(ux);
         const int64_t d = distance2.at(size_t(i), x, y);  // widened for the row arithmetic
-        // Row dy of the disk spans |dx| <= half(dy), the largest half with
-        // half^2 + dy^2 < d, that is floor(sqrt(d - 1 - dy^2)): exact in
-        // doubles (d < 2^52, and the square root of an integer is never
-        // rounded up onto the next integer), and without the branches of
-        // an incremental search, which the processor cannot guess.
+        if (d < DiskRows::kLimit) {
+            const std::span<const int32_t> halves = disk_rows.of(int32_t(d));
+            for (size_t dy = 0; dy < halves.size(); ++dy) {
+                add_row(y - int64_t(dy), x, halves[dy]);
+                if (dy > 0) add_row(y + int64_t(dy), x, halves[dy]);
+            }
+            continue;
+        }
         for (int64_t dy = 0; dy * dy < d; ++dy) {
-            const int64_t half = int64_t(std::sqrt(double(d - 1 - dy * dy)));
+            const int64_t half = disk_half(d, dy);
             add_row(y - dy, x, half);
             if (dy > 0) add_row(y + dy, x, half);
         }
