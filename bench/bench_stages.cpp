@@ -15,6 +15,10 @@
 // then
 //   vectorize           vectorize_chains of the skeleton graph's chains
 //   skeletonize_shape   the whole per-shape pipeline
+// and the skeleton command's two files, written from every shape's skeleton
+// (made outside the timed region) into memory:
+//   skeleton_svg        skeleton_to_svg
+//   data_file           skeleton_data_file
 // Each one runs its stage over every shape crop of the input; the inputs of a
 // stage are made by the stages before it, outside the timed region. Items per
 // second are working-image pixels per second; the counter time_per_px is the
@@ -31,11 +35,14 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "contour/fit.hpp"
 #include "contour/trace.hpp"
+#include "io/skeleton_json.hpp"
+#include "io/skeleton_svg.hpp"
 #include "raster/components.hpp"
 #include "raster/foreground.hpp"
 #include "raster/image_io.hpp"
@@ -86,7 +93,9 @@ struct Prepared {
     size_t input = size_t(-1);
     int level = -1;
     int64_t pixels = 0;  // working-image pixels
+    int width = 0, height = 0;
     std::vector<Shape> shapes;
+    std::optional<SkeletonResult> result;  // every shape's skeleton, made when first asked for
 };
 
 Pixel shift(Pixel p, Pixel o) { return {p.x + o.x, p.y + o.y}; }
@@ -140,6 +149,8 @@ public:
             Mask mask = inputs_[i].load();
             prepared_.input = i;
             prepared_.pixels = int64_t(mask.width) * mask.height;
+            prepared_.width = mask.width;
+            prepared_.height = mask.height;
             for (auto& c : split_shapes(mask, 2)) {
                 Shape s;
                 s.crop = std::move(c.mask);
@@ -298,6 +309,41 @@ void bm_skeletonize_shape(benchmark::State& state, size_t input) {
     set_rates(state, p);
 }
 
+// The input's skeleton result, as skeletonize_image gives it (less the
+// source and times), made once.
+const SkeletonResult& whole_result(Prepared& p) {
+    if (!p.result) {
+        SkeletonResult r;
+        r.source = "bench";
+        r.image_width = r.working_width = p.width;
+        r.image_height = r.working_height = p.height;
+        for (size_t k = 0; k < p.shapes.size(); ++k)
+            r.shapes.push_back(skeletonize_shape(p.shapes[k].crop, p.shapes[k].origin, kOptions, int(k)));
+        p.result = std::move(r);
+    }
+    return *p.result;
+}
+
+void bm_skeleton_svg(benchmark::State& state, size_t input) {
+    Prepared& p = g_cache->get(input, kCrops);
+    const SkeletonResult& r = whole_result(p);
+    for (auto _ : state) {
+        std::string svg = skeleton_to_svg(r);
+        benchmark::DoNotOptimize(svg.data());
+    }
+    set_rates(state, p);
+}
+
+void bm_data_file(benchmark::State& state, size_t input) {
+    Prepared& p = g_cache->get(input, kCrops);
+    const SkeletonResult& r = whole_result(p);
+    for (auto _ : state) {
+        std::string file = skeleton_data_file(r);
+        benchmark::DoNotOptimize(file.data());
+    }
+    set_rates(state, p);
+}
+
 Mask load_mask(const std::string& path) {
     Image image = load_image(path, LoadOptions{});
     return threshold_weight(foreground_weight(image, ForegroundOptions{}));
@@ -343,6 +389,8 @@ int main(int argc, char** argv) {
         {"reconstruction_error", bm_reconstruction_error},
         {"vectorize", bm_vectorize},
         {"skeletonize_shape", bm_skeletonize_shape},
+        {"skeleton_svg", bm_skeleton_svg},
+        {"data_file", bm_data_file},
     };
     // Grouped by input so that the cache prepares each input once.
     for (size_t i = 0; i < cache.inputs().size(); ++i)
