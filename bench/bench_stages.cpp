@@ -324,22 +324,15 @@ const SkeletonResult& whole_result(Prepared& p) {
     return *p.result;
 }
 
-void bm_skeleton_svg(benchmark::State& state, size_t input) {
+// One of the skeleton command's files (skeleton_to_svg, skeleton_data_file)
+// written into memory.
+template <std::string (*Write)(const SkeletonResult&)>
+void bm_output_file(benchmark::State& state, size_t input) {
     Prepared& p = g_cache->get(input, kCrops);
     const SkeletonResult& r = whole_result(p);
     for (auto _ : state) {
-        std::string svg = skeleton_to_svg(r);
-        benchmark::DoNotOptimize(svg.data());
-    }
-    set_rates(state, p);
-}
-
-void bm_data_file(benchmark::State& state, size_t input) {
-    Prepared& p = g_cache->get(input, kCrops);
-    const SkeletonResult& r = whole_result(p);
-    for (auto _ : state) {
-        std::string file = skeleton_data_file(r);
-        benchmark::DoNotOptimize(file.data());
+        std::string text = Write(r);
+        benchmark::DoNotOptimize(text.data());
     }
     set_rates(state, p);
 }
@@ -389,8 +382,8 @@ int main(int argc, char** argv) {
         {"reconstruction_error", bm_reconstruction_error},
         {"vectorize", bm_vectorize},
         {"skeletonize_shape", bm_skeletonize_shape},
-        {"skeleton_svg", bm_skeleton_svg},
-        {"data_file", bm_data_file},
+        {"skeleton_svg", bm_output_file<skeleton_to_svg>},
+        {"data_file", bm_output_file<skeleton_data_file>},
     };
     // Grouped by input so that the cache prepares each input once.
     for (size_t i = 0; i < cache.inputs().size(); ++i)

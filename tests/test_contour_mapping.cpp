@@ -358,6 +358,25 @@ DiskCase random_disk_case(int w, int h, double skeleton_density, unsigned seed, 
     return c;
 }
 
+// The share of the shape's pixels in no disk {p : |p - k|^2 < d2[k]} of the
+// centres k, pixel by pixel and disk by disk.
+double brute_force_error(const Mask& shape, const std::vector<int32_t>& centres, const std::vector<int32_t>& d2) {
+    const int w = shape.width;
+    size_t area = 0, missed = 0;
+    for (int y = 0; y < shape.height; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!shape.at(x, y)) continue;
+            ++area;
+            bool covered = false;
+            for (const int32_t i : centres) {
+                const int kx = i % w, ky = i / w;
+                covered = covered || int64_t(x - kx) * (x - kx) + int64_t(y - ky) * (y - ky) < d2[size_t(i)];
+            }
+            missed += !covered;
+        }
+    return area ? double(missed) / double(area) : 0.0;
+}
+
 TEST(Reconstruction, LargeDisksEqualBruteForce) {
     // Disks of squared radius 2^16 and more (whose rows are not kept in a
     // table) among small ones, framed and touching the crop's edge: a disk
@@ -383,19 +402,7 @@ TEST(Reconstruction, LargeDisksEqualBruteForce) {
         int large = 0;
         for (const int32_t i : centres) large += d2[size_t(i)] >= (1 << 16);
         ASSERT_GE(large, 6);
-        size_t area = 0, missed = 0;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (!shape.at(x, y)) continue;
-                ++area;
-                bool covered = false;
-                for (const int32_t i : centres) {
-                    const int kx = i % w, ky = i / w;
-                    covered = covered || int64_t(x - kx) * (x - kx) + int64_t(y - ky) * (y - ky) < d2[size_t(i)];
-                }
-                missed += !covered;
-            }
-        EXPECT_DOUBLE_EQ(reconstruction_error(shape, centres, d2), double(missed) / double(area)) << framed;
+        EXPECT_DOUBLE_EQ(reconstruction_error(shape, centres, d2), brute_force_error(shape, centres, d2)) << framed;
     }
 }
 
@@ -452,19 +459,9 @@ TEST(Reconstruction, EqualsBruteForce) {
         const int w = 5 + int(rng() % 30), h = 5 + int(rng() % 30);
         // Every other mask framed by background on all four sides.
         const auto [shape, skel, d2] = random_disk_case(w, h, 0.05, unsigned(k), k % 2);
-        size_t area = 0, missed = 0;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (!shape.at(x, y)) continue;
-                ++area;
-                bool covered = false;
-                for (int ky = 0; ky < h && !covered; ++ky)
-                    for (int kx = 0; kx < w && !covered; ++kx)
-                        if (skel.at(kx, ky))
-                            covered = (x - kx) * (x - kx) + (y - ky) * (y - ky) < d2[size_t(ky) * w + kx];
-                missed += !covered;
-            }
-        const double truth = area ? double(missed) / double(area) : 0.0;
-        EXPECT_DOUBLE_EQ(reconstruction_error(shape, skel, d2), truth) << "mask " << k;
+        std::vector<int32_t> centres;
+        for (size_t i = 0; i < skel.data.size(); ++i)
+            if (skel.data[i]) centres.push_back(int32_t(i));
+        EXPECT_DOUBLE_EQ(reconstruction_error(shape, skel, d2), brute_force_error(shape, centres, d2)) << "mask " << k;
     }
 }

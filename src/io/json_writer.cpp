@@ -23,6 +23,14 @@ char* decimal4(char* buf, double v) {
     // gap to v's neighbour on its side.
     const double a = std::fabs(v);
     if (!(a < 1e11) || a == 0.0) return nullptr;
+    if (a == std::trunc(a)) {  // a whole number (pixel coordinates, mostly): its digits and ".0"
+        char* p = buf;
+        if (v < 0) *p++ = '-';
+        p = std::to_chars(p, buf + 40, static_cast<unsigned long long>(a)).ptr;
+        *p++ = '.';
+        *p++ = '0';
+        return p;
+    }
     const double kd = std::nearbyint(a * 1e4);
     if (kd / 1e4 != a || kd == 0.0) return nullptr;
     const double e = std::fma(a, 1e4, -kd);  // (a - D) 10^4, the product exact
@@ -189,13 +197,14 @@ JsonWriter& JsonWriter::value(double v) {
         raw("null");
         return *this;
     }
-    char buf[64];
+    // (Written where it goes: 64 bytes hold any double's text.)
+    char* buf = room(64);
     char* end = decimal4(buf, v);
     // Else dump()'s own conversion: the shortest digits that read back as v
     // (Grisu2), "x.0" for integral values, an exponent below 1e-4 and from
     // 1e15 on.
-    if (!end) end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
-    raw(std::string_view(buf, size_t(end - buf)));
+    if (!end) end = nlohmann::detail::to_chars(buf, buf + 64, v);
+    pos_ += size_t(end - buf);
     return *this;
 }
 
