@@ -92,11 +92,14 @@ add_library(satinflow STATIC ${SATINFLOW_SOURCES})
 target_include_directories(satinflow
   PUBLIC ${CMAKE_SOURCE_DIR}/include
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::TEXT ${CMAKE_DL_LIBS})
-# librsvg is loaded on first use (src/input/rsvg_library.cpp): its headers
-# here, its library not linked.
+target_link_libraries(satinflow PUBLIC PNG::PNG Threads::Threads nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# Cairo, FreeType, HarfBuzz, Fontconfig and librsvg are loaded on first use
+# (src/util/shared_library.hpp): their headers here, their libraries not
+# linked. (Cairo's and the text libraries' headers for the library's users
+# too: src/preview/surface_png.hpp includes cairo.h.)
+target_include_directories(satinflow SYSTEM PUBLIC ${CAIRO_INCLUDE_DIRS} ${TEXT_INCLUDE_DIRS})
 target_include_directories(satinflow SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS})
-target_compile_options(satinflow PRIVATE ${RSVG_CFLAGS_OTHER})
+target_compile_options(satinflow PRIVATE ${RSVG_CFLAGS_OTHER} ${CAIRO_CFLAGS_OTHER} ${TEXT_CFLAGS_OTHER})
 target_compile_definitions(satinflow PUBLIC SATINFLOW_VERSION="${PROJECT_VERSION}")
 if(SATINFLOW_KERNEL_MARCH)
   set_source_files_properties(
@@ -142,7 +145,9 @@ if(SATINFLOW_TESTS)
   file(GLOB SATINFLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(satinflow_tests ${SATINFLOW_TEST_SOURCES})
   target_include_directories(satinflow_tests PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(satinflow_tests PRIVATE satinflow satinflow_server GTest::gtest GTest::gtest_main Freetype::Freetype)
+  # (The tests call Cairo and FreeType themselves.)
+  target_link_libraries(satinflow_tests PRIVATE satinflow satinflow_server GTest::gtest GTest::gtest_main Freetype::Freetype
+                        PkgConfig::CAIRO)
   target_compile_definitions(satinflow_tests PRIVATE
     SATINFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SATINFLOW_CLI="$<TARGET_FILE:satinflow_cli>")

@@ -91,24 +91,37 @@ TEST(Cli, SkeletonOfSampleWritesOutputsAndJsonSummary) {
     fs::remove_all(dir);
 }
 
-// librsvg is loaded only to read an SVG (src/input/rsvg_library.hpp): the
-// dynamic loader's own account of the files it opens (LD_DEBUG=files) names
-// it for an SVG input and not for a PNG one.
-TEST(Cli, SvgLibraryIsLoadedOnlyToReadAnSvg) {
-    fs::path dir = temp_dir("rsvg_on_demand");
+// The libraries loaded on first use (src/util/shared_library.hpp) are
+// loaded by the runs that use them and by no other: the skeleton command
+// draws nothing and sets no text, a PNG's digitize draws the preview, an
+// SVG's digitize also reads the SVG, lettering sets text. The loader's own
+// account (LD_DEBUG=files) lists every library it opens.
+TEST(Cli, LibrariesAreLoadedOnlyByTheRunsThatUseThem) {
+    fs::path dir = temp_dir("libraries_on_demand");
     const fs::path root(SATINFLOW_SOURCE_DIR);
     const std::string cli = "LD_DEBUG=files " + satinflow::test::shell_quote(SATINFLOW_CLI) + " ";
-    const CliRun png = satinflow::test::run_shell(cli + "skeleton " + satinflow::test::shell_quote(root / "samples" / "B.png") +
-                                     " -o " + satinflow::test::shell_quote(dir / "png"), dir);
-    ASSERT_EQ(png.code, 0) << png.err;
-    ASSERT_NE(png.err.find("file=libcairo"), std::string::npos) << "no loader output to look at";
-    EXPECT_EQ(png.err.find("file=librsvg"), std::string::npos);
-    EXPECT_EQ(png.err.find("file=libcpp-httplib"), std::string::npos);  // the server's, in satinflow-serve
-    EXPECT_EQ(png.err.find("file=libssl"), std::string::npos);
-    const CliRun svg = satinflow::test::run_shell(cli + "digitize " + satinflow::test::shell_quote(root / "samples" / "badge.svg") +
-                                     " --format dst -o " + satinflow::test::shell_quote(dir / "svg"), dir);
-    ASSERT_EQ(svg.code, 0) << svg.err;
-    EXPECT_NE(svg.err.find("file=librsvg"), std::string::npos);
+    auto loaded = [&](const std::string& args, const std::string& out) {
+        const CliRun r = satinflow::test::run_shell(cli + args + " -o " + satinflow::test::shell_quote(dir / out), dir);
+        EXPECT_EQ(r.code, 0) << args << ": " << r.err;
+        EXPECT_NE(r.err.find("file=libpng16"), std::string::npos) << "no loader output to look at";
+        std::set<std::string> names;
+        for (const char* lib : {"libcairo", "libharfbuzz", "libfreetype", "libfontconfig", "librsvg", "libcpp-httplib", "libssl"})
+            if (r.err.find(std::string("file=") + lib) != std::string::npos) names.insert(lib);
+        return names;
+    };
+    using Names = std::set<std::string>;
+    const std::string b = satinflow::test::shell_quote(root / "samples" / "B.png");
+    // (The server's library, and with it OpenSSL, is satinflow-serve's alone.)
+    EXPECT_EQ(loaded("skeleton " + b, "skeleton"), Names{});
+    // (Cairo's own dependencies include FreeType and Fontconfig.)
+    const Names png = loaded("digitize " + b, "png");
+    EXPECT_TRUE(png.count("libcairo"));
+    EXPECT_FALSE(png.count("librsvg") || png.count("libharfbuzz"));
+    const Names svg = loaded("digitize " + satinflow::test::shell_quote(root / "samples" / "badge.svg") + " --format dst", "svg");
+    EXPECT_TRUE(svg.count("librsvg") && svg.count("libcairo"));
+    const Names text = loaded("text B --no-stitches", "text");
+    EXPECT_TRUE(text.count("libharfbuzz") && text.count("libfreetype") && text.count("libfontconfig"));
+    EXPECT_FALSE(text.count("librsvg") || text.count("libcairo"));
 }
 
 // `satinflow serve` is the program satinflow-serve, started in its place:

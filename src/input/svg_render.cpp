@@ -9,8 +9,6 @@
 // draw nothing, and for a path without area (a straight line) takes in its
 // user-space origin. Every rendering is clipped to the page, as librsvg
 // clips some elements itself (those with opacity, for one) and not others.
-#include <cairo.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -26,6 +24,7 @@
 #include "input/rsvg_library.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/svg.hpp"
+#include "util/cairo_library.hpp"
 
 namespace satinflow {
 namespace {
@@ -55,10 +54,10 @@ struct GErrorFree {
     void operator()(GError* error) const { rsvg_library().error_free(error); }
 };
 struct SurfaceDestroy {
-    void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
+    void operator()(cairo_surface_t* surface) const { cairo().cairo_surface_destroy(surface); }
 };
 struct ContextDestroy {
-    void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+    void operator()(cairo_t* cr) const { cairo().cairo_destroy(cr); }
 };
 using Surface = std::unique_ptr<cairo_surface_t, SurfaceDestroy>;
 
@@ -102,7 +101,7 @@ std::string first_line(const char* message) {
 
 void check(cairo_status_t status) {
     if (status != CAIRO_STATUS_SUCCESS)
-        throw std::runtime_error(std::string("SVG: cairo: ") + cairo_status_to_string(status));
+        throw std::runtime_error(std::string("SVG: cairo: ") + cairo().cairo_status_to_string(status));
 }
 
 void check_byte_count(uint64_t bytes, const SvgOptions& options) {
@@ -214,20 +213,20 @@ Document load(const std::string& bytes, const SvgOptions& options) {
 // The document rendered with document point (x0, y0) mm at pixel (0, 0)'s
 // corner and `scale` pixels per mm, clipped to the page.
 Surface render(const Document& doc, double x0, double y0, double scale, int width, int height) {
-    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
-    check(cairo_surface_status(surface.get()));
-    std::unique_ptr<cairo_t, ContextDestroy> context(cairo_create(surface.get()));
+    Surface surface(cairo().cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
+    check(cairo().cairo_surface_status(surface.get()));
+    std::unique_ptr<cairo_t, ContextDestroy> context(cairo().cairo_create(surface.get()));
     cairo_t* cr = context.get();
-    check(cairo_status(cr));
-    cairo_scale(cr, scale, scale);
-    cairo_translate(cr, -x0, -y0);
-    cairo_rectangle(cr, doc.page.x0, doc.page.y0, doc.page.width(), doc.page.height());
-    cairo_clip(cr);
-    cairo_scale(cr, kMmPerCssPx, kMmPerCssPx);  // librsvg draws in CSS pixels
+    check(cairo().cairo_status(cr));
+    cairo().cairo_scale(cr, scale, scale);
+    cairo().cairo_translate(cr, -x0, -y0);
+    cairo().cairo_rectangle(cr, doc.page.x0, doc.page.y0, doc.page.width(), doc.page.height());
+    cairo().cairo_clip(cr);
+    cairo().cairo_scale(cr, kMmPerCssPx, kMmPerCssPx);  // librsvg draws in CSS pixels
     GError* error = nullptr;
     if (!rsvg_library().handle_render_document(doc.handle.get(), cr, &doc.viewport, &error))
         fail("cannot render", error);
-    cairo_surface_flush(surface.get());
+    cairo().cairo_surface_flush(surface.get());
     return surface;
 }
 
@@ -239,9 +238,9 @@ struct Covered {
 };
 
 Covered covered(cairo_surface_t* surface) {
-    const int width = cairo_image_surface_get_width(surface), height = cairo_image_surface_get_height(surface);
-    const int stride = cairo_image_surface_get_stride(surface);
-    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int width = cairo().cairo_image_surface_get_width(surface), height = cairo().cairo_image_surface_get_height(surface);
+    const int stride = cairo().cairo_image_surface_get_stride(surface);
+    const unsigned char* data = cairo().cairo_image_surface_get_data(surface);
     Covered c;
     c.i0 = width;
     c.j0 = height;
@@ -266,8 +265,8 @@ Covered covered(cairo_surface_t* surface) {
 // share of the most covered pixel along it: exact for the straight edges of
 // opaque fills along the axes, within a pixel otherwise.
 Box pixel_box(cairo_surface_t* surface, const Covered& c) {
-    const int stride = cairo_image_surface_get_stride(surface);
-    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo().cairo_image_surface_get_stride(surface);
+    const unsigned char* data = cairo().cairo_image_surface_get_data(surface);
     const auto alpha = [&](int i, int j) {
         return (reinterpret_cast<const uint32_t*>(data + ptrdiff_t(j) * stride)[i] >> 24) / 255.0;
     };
@@ -400,8 +399,8 @@ RenderedSvg render_svg(const std::string& bytes, double px_per_mm, const SvgOpti
     img.height = c.j1 - c.j0 + 1 + 2 * kMargin;
     img.channels = 4;
     img.samples.assign(size_t(img.width) * img.height * 4, 0);
-    const int stride = cairo_image_surface_get_stride(surface.get());
-    const unsigned char* data = cairo_image_surface_get_data(surface.get());
+    const int stride = cairo().cairo_image_surface_get_stride(surface.get());
+    const unsigned char* data = cairo().cairo_image_surface_get_data(surface.get());
     for (int y = 0; y < img.height; ++y) {
         const int j = c.j0 - kMargin + y;
         if (j < 0 || j >= int(height)) continue;

@@ -1,13 +1,6 @@
 // Text to an image: each line shaped by HarfBuzz with the font's own
 // metrics (FreeType), glyphs rendered anti-aliased by FreeType and laid on
 // a canvas at their shaped positions, lines a fixed spacing apart.
-#include <fontconfig/fontconfig.h>
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_BITMAP_H
-#include <hb-ft.h>
-#include <hb.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -16,6 +9,7 @@
 #include <memory>
 #include <mutex>
 
+#include "input/text_libraries.hpp"
 #include "satinflow/error.hpp"
 #include "satinflow/text.hpp"
 
@@ -27,20 +21,20 @@ namespace {
 std::string lookup_font_file(const std::string& family) {
     // A configuration of our own, destroyed after the lookup: nothing of
     // fontconfig's stays behind.
-    FcConfig* config = FcInitLoadConfigAndFonts();
+    FcConfig* config = fontconfig().FcInitLoadConfigAndFonts();
     if (!config) return {};
-    std::unique_ptr<FcConfig, decltype(&FcConfigDestroy)> config_guard(config, FcConfigDestroy);
-    FcPattern* pat = FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
+    std::unique_ptr<FcConfig, decltype(&FcConfigDestroy)> config_guard(config, fontconfig().FcConfigDestroy);
+    FcPattern* pat = fontconfig().FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
     if (!pat) return {};
-    FcConfigSubstitute(config, pat, FcMatchPattern);
-    FcDefaultSubstitute(pat);
+    fontconfig().FcConfigSubstitute(config, pat, FcMatchPattern);
+    fontconfig().FcDefaultSubstitute(pat);
     FcResult result;
-    FcPattern* match = FcFontMatch(config, pat, &result);
+    FcPattern* match = fontconfig().FcFontMatch(config, pat, &result);
     std::string file;
     FcChar8* path = nullptr;
     FcChar8* found_family = nullptr;
-    if (match && FcPatternGetString(match, FC_FILE, 0, &path) == FcResultMatch &&
-        FcPatternGetString(match, FC_FAMILY, 0, &found_family) == FcResultMatch) {
+    if (match && fontconfig().FcPatternGetString(match, FC_FILE, 0, &path) == FcResultMatch &&
+        fontconfig().FcPatternGetString(match, FC_FAMILY, 0, &found_family) == FcResultMatch) {
         std::string a = reinterpret_cast<const char*>(found_family), b = family;
         auto lower = [](std::string s) {
             for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -49,8 +43,8 @@ std::string lookup_font_file(const std::string& family) {
         // Only the family asked for (a style after ':' or '-' may follow).
         if (lower(b).rfind(lower(a), 0) == 0) file = reinterpret_cast<const char*>(path);
     }
-    if (match) FcPatternDestroy(match);
-    FcPatternDestroy(pat);
+    if (match) fontconfig().FcPatternDestroy(match);
+    fontconfig().FcPatternDestroy(pat);
     return file;
 }
 
@@ -94,10 +88,10 @@ std::vector<char32_t> decode_utf8(const std::string& s) {
 // FreeType cannot convert it.
 std::vector<uint8_t> grey_coverage(FT_Library lib, const FT_Bitmap& glyph) {
     FT_Bitmap converted;
-    FT_Bitmap_Init(&converted);
+    freetype().FT_Bitmap_Init(&converted);
     const bool convert = glyph.pixel_mode != FT_PIXEL_MODE_GRAY;
-    if (convert && FT_Bitmap_Convert(lib, &glyph, &converted, 1)) {
-        FT_Bitmap_Done(lib, &converted);
+    if (convert && freetype().FT_Bitmap_Convert(lib, &glyph, &converted, 1)) {
+        freetype().FT_Bitmap_Done(lib, &converted);
         return {};
     }
     const FT_Bitmap& b = convert ? converted : glyph;
@@ -109,16 +103,16 @@ std::vector<uint8_t> grey_coverage(FT_Library lib, const FT_Bitmap& glyph) {
         const unsigned char* row = b.buffer + stride * size_t(b.pitch < 0 ? h - 1 - r : r);
         for (int c = 0; c < w; ++c) out[size_t(r) * w + c] = uint8_t(std::min(255, row[c] * 255 / full));
     }
-    FT_Bitmap_Done(lib, &converted);
+    freetype().FT_Bitmap_Done(lib, &converted);
     return out;
 }
 
 struct FtLibrary {
     FT_Library lib = nullptr;
     FtLibrary() {
-        if (FT_Init_FreeType(&lib)) throw std::runtime_error("FreeType cannot start");
+        if (freetype().FT_Init_FreeType(&lib)) throw std::runtime_error("FreeType cannot start");
     }
-    ~FtLibrary() { FT_Done_FreeType(lib); }
+    ~FtLibrary() { freetype().FT_Done_FreeType(lib); }
 };
 
 }  // namespace
@@ -142,18 +136,18 @@ RenderedText render_text(const std::string& utf8, const TextOptions& o) {
 
     FtLibrary ft;
     FT_Face face = nullptr;
-    if (FT_New_Face(ft.lib, out.font_file.c_str(), 0, &face) || !face)
+    if (freetype().FT_New_Face(ft.lib, out.font_file.c_str(), 0, &face) || !face)
         throw InputError("text: cannot read the font " + out.font_file);
-    std::unique_ptr<FT_FaceRec_, decltype(&FT_Done_Face)> face_guard(face, FT_Done_Face);
+    std::unique_ptr<FT_FaceRec_, decltype(&FT_Done_Face)> face_guard(face, freetype().FT_Done_Face);
     hb_font_t* font = nullptr;
-    std::unique_ptr<hb_font_t, decltype(&hb_font_destroy)> font_guard(nullptr, hb_font_destroy);
+    std::unique_ptr<hb_font_t, decltype(&hb_font_destroy)> font_guard(nullptr, harfbuzz().hb_font_destroy);
     auto set_size = [&](int em) {
-        if (FT_Set_Pixel_Sizes(face, 0, FT_UInt(em))) throw InputError("text: the font " + out.font_file + " has no scalable size");
+        if (freetype().FT_Set_Pixel_Sizes(face, 0, FT_UInt(em))) throw InputError("text: the font " + out.font_file + " has no scalable size");
         if (!font) {
-            font = hb_ft_font_create_referenced(face);
+            font = harfbuzz().hb_ft_font_create_referenced(face);
             font_guard.reset(font);
         } else {
-            hb_ft_font_changed(font);
+            harfbuzz().hb_ft_font_changed(font);
         }
     };
 
@@ -174,14 +168,14 @@ RenderedText render_text(const std::string& utf8, const TextOptions& o) {
         for (size_t li = 0; li < lines.size(); ++li) {
             const auto& line = lines[li];
             if (line.empty()) continue;
-            hb_buffer_t* buf = hb_buffer_create();
-            std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buf_guard(buf, hb_buffer_destroy);
-            hb_buffer_add_utf32(buf, reinterpret_cast<const uint32_t*>(line.data()), int(line.size()), 0, int(line.size()));
-            hb_buffer_guess_segment_properties(buf);
-            hb_shape(font, buf, nullptr, 0);
+            hb_buffer_t* buf = harfbuzz().hb_buffer_create();
+            std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buf_guard(buf, harfbuzz().hb_buffer_destroy);
+            harfbuzz().hb_buffer_add_utf32(buf, reinterpret_cast<const uint32_t*>(line.data()), int(line.size()), 0, int(line.size()));
+            harfbuzz().hb_buffer_guess_segment_properties(buf);
+            harfbuzz().hb_shape(font, buf, nullptr, 0);
             unsigned n = 0;
-            const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
-            const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
+            const hb_glyph_info_t* info = harfbuzz().hb_buffer_get_glyph_infos(buf, &n);
+            const hb_glyph_position_t* pos = harfbuzz().hb_buffer_get_glyph_positions(buf, &n);
             double x = 0;
             for (unsigned k = 0; k < n; ++k) {
                 if (info[k].codepoint == 0) {
@@ -206,7 +200,7 @@ RenderedText render_text(const std::string& utf8, const TextOptions& o) {
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
         for (const Placed& p : placed) {
             hb_glyph_extents_t e;
-            if (!hb_font_get_glyph_extents(font, p.glyph, &e) || e.width == 0 || e.height == 0) continue;
+            if (!harfbuzz().hb_font_get_glyph_extents(font, p.glyph, &e) || e.width == 0 || e.height == 0) continue;
             x0 = std::min(x0, p.x + e.x_bearing / 64.0), x1 = std::max(x1, p.x + (e.x_bearing + e.width) / 64.0);
             y0 = std::min(y0, p.y - e.y_bearing / 64.0), y1 = std::max(y1, p.y - (e.y_bearing + e.height) / 64.0);
         }
@@ -230,7 +224,7 @@ RenderedText render_text(const std::string& utf8, const TextOptions& o) {
     std::vector<Bitmap> bitmaps;
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const Placed& p : placed) {
-        if (FT_Load_Glyph(face, p.glyph, FT_LOAD_DEFAULT) || FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL)) continue;
+        if (freetype().FT_Load_Glyph(face, p.glyph, FT_LOAD_DEFAULT) || freetype().FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL)) continue;
         const FT_Bitmap& b = face->glyph->bitmap;
         Bitmap bm;
         bm.left = int(std::lround(p.x)) + face->glyph->bitmap_left;

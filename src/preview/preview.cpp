@@ -2,8 +2,6 @@
 // as PNG in memory (surface_png.hpp).
 #include "preview/preview.hpp"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -18,6 +16,7 @@
 #include "preview/stitch_segments.hpp"
 #include "preview/surface_png.hpp"
 #include "satinflow/error.hpp"
+#include "util/cairo_library.hpp"
 #include "util/parallel.hpp"
 
 namespace satinflow {
@@ -61,15 +60,15 @@ Rgb lighter(Rgb c) {
 }
 
 struct SurfaceFree {
-    void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+    void operator()(cairo_surface_t* s) const { cairo().cairo_surface_destroy(s); }
 };
 struct ContextFree {
-    void operator()(cairo_t* c) const { cairo_destroy(c); }
+    void operator()(cairo_t* c) const { cairo().cairo_destroy(c); }
 };
 
 void check(cairo_status_t status) {
     if (status != CAIRO_STATUS_SUCCESS)
-        throw std::runtime_error(std::string("preview: cairo: ") + cairo_status_to_string(status));
+        throw std::runtime_error(std::string("preview: cairo: ") + cairo().cairo_status_to_string(status));
 }
 
 // Finite and near enough that differences of positions cannot overflow.
@@ -80,11 +79,11 @@ bool plausible(Vec2 p) { return std::abs(p.x) <= 1e9 && std::abs(p.y) <= 1e9; }
 double side_px(double mm, double px_per_mm) { return std::max(1.0, std::ceil(mm * px_per_mm - 1e-6)); }
 
 void stroke_segment(cairo_t* cr, const StitchSegment& s, Rgb c, double width) {
-    cairo_set_source_rgb(cr, c.r, c.g, c.b);
-    cairo_set_line_width(cr, width);
-    cairo_move_to(cr, s.a.x, s.a.y);
-    cairo_line_to(cr, s.b.x, s.b.y);
-    cairo_stroke(cr);
+    cairo().cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo().cairo_set_line_width(cr, width);
+    cairo().cairo_move_to(cr, s.a.x, s.a.y);
+    cairo().cairo_line_to(cr, s.b.x, s.b.y);
+    cairo().cairo_stroke(cr);
 }
 
 
@@ -108,17 +107,17 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
                          std::to_string(int64_t(std::min(h, 1e15))) + " pixel picture is too large");
 
     std::unique_ptr<cairo_surface_t, SurfaceFree> surface(
-        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(w), int(h)));
-    check(cairo_surface_status(surface.get()));
+        cairo().cairo_image_surface_create(CAIRO_FORMAT_ARGB32, int(w), int(h)));
+    check(cairo().cairo_surface_status(surface.get()));
     {
-        std::unique_ptr<cairo_t, ContextFree> context(cairo_create(surface.get()));
-        check(cairo_status(context.get()));
+        std::unique_ptr<cairo_t, ContextFree> context(cairo().cairo_create(surface.get()));
+        check(cairo().cairo_status(context.get()));
         const Rgb fabric = fabric_colour(plan);
-        cairo_set_source_rgb(context.get(), fabric.r, fabric.g, fabric.b);
-        cairo_paint(context.get());
-        check(cairo_status(context.get()));
+        cairo().cairo_set_source_rgb(context.get(), fabric.r, fabric.g, fabric.b);
+        cairo().cairo_paint(context.get());
+        check(cairo().cairo_status(context.get()));
     }
-    cairo_surface_flush(surface.get());
+    cairo().cairo_surface_flush(surface.get());
 
     // Everything is cut to the picture plus a margin wider than a round cap,
     // so Cairo only sees coordinates near the picture (its fixed point is
@@ -137,19 +136,19 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
     const int rows = int(h), columns = int(w);
     const int bands = std::clamp(options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency()), 1,
                                  std::max(1, rows / 64));
-    unsigned char* pixels = cairo_image_surface_get_data(surface.get());
-    const int stride = cairo_image_surface_get_stride(surface.get());
+    unsigned char* pixels = cairo().cairo_image_surface_get_data(surface.get());
+    const int stride = cairo().cairo_image_surface_get_stride(surface.get());
     const double reach_px = std::max(tw, needle_radius_mm) * ppm + 2.0;  // of a stroke from its line, in pixels
     parallel_for(size_t(bands), bands, [&](size_t band) {
         const int y0 = int(int64_t(rows) * int64_t(band) / bands), y1 = int(int64_t(rows) * int64_t(band + 1) / bands);
         std::unique_ptr<cairo_surface_t, SurfaceFree> part(
-            cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, columns, rows, stride));
-        check(cairo_surface_status(part.get()));
-        std::unique_ptr<cairo_t, ContextFree> context(cairo_create(part.get()));
+            cairo().cairo_image_surface_create_for_data(pixels, CAIRO_FORMAT_ARGB32, columns, rows, stride));
+        check(cairo().cairo_surface_status(part.get()));
+        std::unique_ptr<cairo_t, ContextFree> context(cairo().cairo_create(part.get()));
         cairo_t* cr = context.get();
-        check(cairo_status(cr));
-        cairo_rectangle(cr, 0, y0, columns, y1 - y0);
-        cairo_clip(cr);
+        check(cairo().cairo_status(cr));
+        cairo().cairo_rectangle(cr, 0, y0, columns, y1 - y0);
+        cairo().cairo_clip(cr);
         // Whether a line between rows ya and yb (mm) can touch the band.
         auto reaches = [&](double ya, double yb) {
             const double lo = std::min(ya, yb) * ppm + 0.5 - reach_px, hi = std::max(ya, yb) * ppm + 0.5 + reach_px;
@@ -157,10 +156,10 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
         };
 
         // Millimetres to Cairo's pixel space, whose pixel centres are at + 0.5.
-        cairo_translate(cr, 0.5, 0.5);
-        cairo_scale(cr, ppm, ppm);
-        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        cairo().cairo_translate(cr, 0.5, 0.5);
+        cairo().cairo_scale(cr, ppm, ppm);
+        cairo().cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo().cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 
         // Each segment gets all three passes before the next, so later stitches
         // lie over earlier ones as on the fabric.
@@ -176,37 +175,37 @@ std::string preview_png(const StitchPlan& plan, const PreviewOptions& options) {
         const double px = 1.0 / ppm;
         if (options.show_jumps) {
             const double dash[] = {4 * px, 3 * px};
-            cairo_set_dash(cr, dash, 2, 0);
-            cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-            cairo_set_line_width(cr, px);
-            cairo_set_source_rgb(cr, jump_colour.r, jump_colour.g, jump_colour.b);
+            cairo().cairo_set_dash(cr, dash, 2, 0);
+            cairo().cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+            cairo().cairo_set_line_width(cr, px);
+            cairo().cairo_set_source_rgb(cr, jump_colour.r, jump_colour.g, jump_colour.b);
             // From the previous entry's point (trims and colour changes stand at
             // the needle's position); a plan's leading jump has nowhere to start.
             for (size_t i = 1; i < plan.stitches.size(); ++i) {
                 Vec2 a = plan.stitches[i - 1].at, b = plan.stitches[i].at;
                 if (plan.stitches[i].command != StitchCommand::jump || !clip_segment(a, b, view) || !reaches(a.y, b.y))
                     continue;
-                cairo_move_to(cr, a.x, a.y);
-                cairo_line_to(cr, b.x, b.y);
-                cairo_stroke(cr);
+                cairo().cairo_move_to(cr, a.x, a.y);
+                cairo().cairo_line_to(cr, b.x, b.y);
+                cairo().cairo_stroke(cr);
             }
-            cairo_set_dash(cr, nullptr, 0, 0);
+            cairo().cairo_set_dash(cr, nullptr, 0, 0);
         }
         if (options.show_needle_points) {
             const double r = std::max(px, needle_radius_mm);
-            cairo_set_source_rgb(cr, needle_colour.r, needle_colour.g, needle_colour.b);
+            cairo().cairo_set_source_rgb(cr, needle_colour.r, needle_colour.g, needle_colour.b);
             for (const Stitch& s : plan.stitches) {
                 if (s.command != StitchCommand::stitch || view.distance2(s.at) > 0 || !reaches(s.at.y, s.at.y))
                     continue;
-                cairo_new_sub_path(cr);
-                cairo_arc(cr, s.at.x, s.at.y, r, 0, 2 * std::numbers::pi);
-                cairo_fill(cr);
+                cairo().cairo_new_sub_path(cr);
+                cairo().cairo_arc(cr, s.at.x, s.at.y, r, 0, 2 * std::numbers::pi);
+                cairo().cairo_fill(cr);
             }
         }
-        check(cairo_status(cr));
-        cairo_surface_flush(part.get());
+        check(cairo().cairo_status(cr));
+        cairo().cairo_surface_flush(part.get());
     });
-    cairo_surface_mark_dirty(surface.get());  // drawn through the bands' surfaces
+    cairo().cairo_surface_mark_dirty(surface.get());  // drawn through the bands' surfaces
 
     return surface_png(surface.get());
 }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "util/cairo_library.hpp"
+
 namespace satinflow {
 namespace {
 
@@ -69,16 +71,16 @@ bool write_guarded(png_structp png, png_infop info, const Picture& p, std::vecto
 }  // namespace
 
 std::string surface_png(cairo_surface_t* surface) {
-    cairo_surface_flush(surface);
-    const cairo_format_t format = cairo_image_surface_get_format(surface);
-    if (cairo_surface_get_type(surface) != CAIRO_SURFACE_TYPE_IMAGE ||
+    cairo().cairo_surface_flush(surface);
+    const cairo_format_t format = cairo().cairo_image_surface_get_format(surface);
+    if (cairo().cairo_surface_get_type(surface) != CAIRO_SURFACE_TYPE_IMAGE ||
         (format != CAIRO_FORMAT_ARGB32 && format != CAIRO_FORMAT_RGB24))
         throw std::runtime_error("PNG: not an ARGB32 or RGB24 image surface");
     Picture p;
-    p.width = cairo_image_surface_get_width(surface);
-    p.height = cairo_image_surface_get_height(surface);
-    p.stride = cairo_image_surface_get_stride(surface);
-    p.data = cairo_image_surface_get_data(surface);
+    p.width = cairo().cairo_image_surface_get_width(surface);
+    p.height = cairo().cairo_image_surface_get_height(surface);
+    p.stride = cairo().cairo_image_surface_get_stride(surface);
+    p.data = cairo().cairo_image_surface_get_data(surface);
     for (int y = 0; y < p.height && p.opaque && format == CAIRO_FORMAT_ARGB32; ++y)
         for (int x = 0; x < p.width; ++x) p.opaque = p.opaque && (p.row(y)[x] >> 24) == 0xff;
 
