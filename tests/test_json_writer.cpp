@@ -198,6 +198,48 @@ TEST(JsonWriter, FourDecimalsAsDumpWritesThem) {
     EXPECT_GT(double(taken), 0.45 * double(tried));  // (about half the cases are near misses)
 }
 
+// pair(a, b) against the array written value by value: pairs of ints and of
+// doubles of every kind (null for the non-finite ones), as array elements
+// and as member values, at depths 0 to 8 and 2730, for indents 0, 1, 2 and
+// 4 (2730 levels of 4 are some 11 000 spaces a line, where the writer takes
+// its general path).
+TEST(JsonWriter, PairsAsTheirArrays) {
+    std::mt19937_64 rng(9);
+    for (const int indent : {0, 1, 2, 4})
+        for (const int depth : {0, 1, 2, 3, 4, 5, 6, 7, 8, 2730}) {
+            std::string by_pair, by_value;
+            JsonWriter p(by_pair, indent), v(by_value, indent);
+            for (int d = 0; d < depth; ++d) {
+                p.begin_array();
+                v.begin_array();
+            }
+            p.begin_object();
+            v.begin_object();
+            p.key("a").pair(3, -7);
+            v.key("a").begin_array().value(3).value(-7).end_array();
+            p.key("b").begin_array();
+            v.key("b").begin_array();
+            for (int i = 0; i < (depth > 8 ? 20 : 300); ++i) {
+                const double x = random_double(rng), y = random_double(rng);
+                p.pair(x, y);
+                v.begin_array().value(x).value(y).end_array();
+                const int m = int(int64_t(rng()) >> (rng() % 64 + 1)), n = int(rng() % 100000) - 50000;
+                p.pair(m, n);
+                v.begin_array().value(m).value(n).end_array();
+            }
+            p.end_array().end_object();
+            v.end_array().end_object();
+            for (int d = 0; d < depth; ++d) {
+                p.end_array();
+                v.end_array();
+            }
+            p.flush();
+            v.flush();
+            ASSERT_EQ(by_pair, by_value) << "indent " << indent << ", depth " << depth;
+            EXPECT_TRUE(p.complete());
+        }
+}
+
 TEST(JsonWriter, EmptyContainersStayOnOneLine) {
     std::string out;
     JsonWriter w(out, 2);

@@ -191,22 +191,57 @@ JsonWriter& JsonWriter::key(std::string_view name) {
     return *this;
 }
 
-JsonWriter& JsonWriter::value(double v) {
-    before_value();
+namespace {
+
+// A number's text at p (64 bytes of room), as dump() writes it; its end.
+char* number_text(char* p, double v) {
     if (!std::isfinite(v)) {
-        raw("null");
-        return *this;
+        std::memcpy(p, "null", 4);
+        return p + 4;
     }
-    // (Written where it goes: 64 bytes hold any double's text.)
-    char* buf = room(64);
-    char* end = decimal4(buf, v);
+    char* end = decimal4(p, v);
     // Else dump()'s own conversion: the shortest digits that read back as v
     // (Grisu2), "x.0" for integral values, an exponent below 1e-4 and from
     // 1e15 on.
-    if (!end) end = nlohmann::detail::to_chars(buf, buf + 64, v);
-    pos_ += size_t(end - buf);
+    return end ? end : nlohmann::detail::to_chars(p, p + 64, v);
+}
+char* number_text(char* p, int v) { return std::to_chars(p, p + 64, v).ptr; }
+
+// A line break and `spaces` spaces at p, after a comma or not; the end.
+char* new_line(char* p, size_t spaces, bool comma) {
+    if (comma) *p++ = ',';
+    *p++ = '\n';
+    std::memset(p, ' ', spaces);
+    return p + spaces;
+}
+
+}  // namespace
+
+JsonWriter& JsonWriter::value(double v) {
+    before_value();
+    // (Written where it goes: 64 bytes hold any double's text.)
+    char* buf = room(64);
+    pos_ += size_t(number_text(buf, v) - buf);
     return *this;
 }
+
+template <class Number>
+JsonWriter& JsonWriter::number_pair(Number a, Number b) {
+    const size_t inner = (depth_ + 1) * size_t(indent_);
+    const size_t most = 3 * inner + 2 * 64 + 8;
+    if (most > kBuffer / 2) return begin_array().value(a).value(b).end_array();
+    before_value();
+    char* p = room(most);
+    *p++ = '[';
+    p = number_text(new_line(p, inner, false), a);
+    p = number_text(new_line(p, inner, true), b);
+    p = new_line(p, inner - size_t(indent_), false);
+    *p++ = ']';
+    pos_ = size_t(p - buffer_.get());
+    return *this;
+}
+template JsonWriter& JsonWriter::number_pair(int, int);
+template JsonWriter& JsonWriter::number_pair(double, double);
 
 template <class Integer>
 JsonWriter& JsonWriter::integer(Integer v) {

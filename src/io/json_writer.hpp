@@ -56,6 +56,10 @@ public:
     JsonWriter& value(std::string_view s);
     JsonWriter& value(const char* s) { return value(std::string_view(s)); }
     JsonWriter& null();
+    // An array of two numbers, [a, b], as begin_array().value(a).value(b)
+    // .end_array() writes it, in one step (the data files' points and pixels).
+    JsonWriter& pair(int a, int b) { return number_pair(a, b); }
+    JsonWriter& pair(double a, double b) { return number_pair(a, b); }
 
     // Whether every opened object and array has been closed, one value
     // written, and all of it flushed.
@@ -69,6 +73,8 @@ private:
     };
     template <class Integer>
     JsonWriter& integer(Integer v);
+    template <class Number>
+    JsonWriter& number_pair(Number a, Number b);
     void before_value();
     void next_line(Level& l);
     void line_break(size_t depth, bool comma);

@@ -61,13 +61,8 @@ public:
 
 private:
     void number(double v) { w_.value(rounded4(v)); }
-    void pixel(Pixel p) { w_.begin_array().value(p.x).value(p.y).end_array(); }
-    void vec(Vec2 v) {
-        w_.begin_array();
-        number(v.x);
-        number(v.y);
-        w_.end_array();
-    }
+    void pixel(Pixel p) { w_.pair(p.x, p.y); }
+    void vec(Vec2 v) { w_.pair(rounded4(v.x), rounded4(v.y)); }
     void pixels(const std::vector<Pixel>& ps) {
         w_.begin_array();
         for (const Pixel& p : ps) pixel(p);
