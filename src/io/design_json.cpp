@@ -130,7 +130,7 @@ public:
     }
 
 private:
-    void vec(Vec2 v) { w_.begin_array().value(v.x).value(v.y).end_array(); }
+    void vec(Vec2 v) { w_.pair(v.x, v.y); }
     void bezier(const Bezier& b) {
         w_.begin_array();
         for (const Vec2& p : b.p) vec(p);

@@ -34,6 +34,8 @@ public:
         place(nullptr);
         return *this;
     }
+    // [a, b], as JsonWriter::pair.
+    JsonBuilder& pair(double a, double b) { return begin_array().value(a).value(b).end_array(); }
 
     // The document (once complete).
     nlohmann::json take() {
