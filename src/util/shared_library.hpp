@@ -2,7 +2,7 @@
 // (the preview, SVG rendering), FreeType, HarfBuzz and Fontconfig (text) and
 // librsvg (SVG input) bring some twenty more shared libraries (X11's, GLib,
 // ...) that a run of the skeleton command never calls, and loading them at
-// every start cost more than half of the start (about 4 of 7 ms here).
+// every start cost about half of the start (some 3 of 7 ms here).
 //
 // A library's functions are a struct of pointers, one a function, named as
 // the function and typed by its declaration in the library's own header, so
