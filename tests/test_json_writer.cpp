@@ -223,7 +223,7 @@ TEST(JsonWriter, PairsAsTheirArrays) {
                 const double x = random_double(rng), y = random_double(rng);
                 p.pair(x, y);
                 v.begin_array().value(x).value(y).end_array();
-                const int m = int(int64_t(rng()) >> (rng() % 64 + 1)), n = int(rng() % 100000) - 50000;
+                const int m = int32_t(uint32_t(rng())) >> (rng() % 32), n = int(rng() % 100000) - 50000;
                 p.pair(m, n);
                 v.begin_array().value(m).value(n).end_array();
             }
