@@ -110,6 +110,23 @@ void JsonWriter::before_value() {
     next_line(l);
 }
 
+namespace {
+
+// A line break and `spaces` spaces at p, after a comma or not; the end. It
+// writes up to line_room(spaces) bytes from p: 32 spaces at once where they
+// are enough, the end then moved past those wanted.
+constexpr size_t line_room(size_t spaces) { return std::max<size_t>(spaces, 32) + 2; }
+char* new_line(char* p, size_t spaces, bool comma) {
+    static constexpr char kSpaces[33] = "                                ";
+    if (comma) *p++ = ',';
+    *p++ = '\n';
+    if (spaces <= 32) std::memcpy(p, kSpaces, 32);
+    else std::memset(p, ' ', spaces);
+    return p + spaces;
+}
+
+}  // namespace
+
 // A line break and the indentation of `depth` levels, after a comma or not.
 void JsonWriter::line_break(size_t depth, bool comma) {
     const size_t spaces = depth * size_t(indent_);
@@ -123,15 +140,7 @@ void JsonWriter::line_break(size_t depth, bool comma) {
         }
         return;
     }
-    // (32 spaces written at once where they are enough, then the position
-    // moved past those wanted.)
-    static constexpr char kSpaces[33] = "                                ";
-    char* p = room(std::max<size_t>(spaces, 32) + 2);
-    if (comma) *p++ = ',';
-    *p++ = '\n';
-    if (spaces <= 32) std::memcpy(p, kSpaces, 32);
-    else std::memset(p, ' ', spaces);
-    pos_ = size_t(p + spaces - buffer_.get());
+    pos_ = size_t(new_line(room(line_room(spaces)), spaces, comma) - buffer_.get());
 }
 
 void JsonWriter::next_line(Level& l) {
@@ -207,14 +216,6 @@ char* number_text(char* p, double v) {
 }
 char* number_text(char* p, int v) { return std::to_chars(p, p + 64, v).ptr; }
 
-// A line break and `spaces` spaces at p, after a comma or not; the end.
-char* new_line(char* p, size_t spaces, bool comma) {
-    if (comma) *p++ = ',';
-    *p++ = '\n';
-    std::memset(p, ' ', spaces);
-    return p + spaces;
-}
-
 }  // namespace
 
 JsonWriter& JsonWriter::value(double v) {
@@ -228,7 +229,7 @@ JsonWriter& JsonWriter::value(double v) {
 template <class Number>
 JsonWriter& JsonWriter::number_pair(Number a, Number b) {
     const size_t inner = (depth_ + 1) * size_t(indent_);
-    const size_t most = 3 * inner + 2 * 64 + 8;
+    const size_t most = 3 * line_room(inner) + 2 * 64 + 2;
     if (most > kBuffer / 2) return begin_array().value(a).value(b).end_array();
     before_value();
     char* p = room(most);
